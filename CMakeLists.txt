@@ -1,0 +1,116 @@
+cmake_minimum_required(VERSION 3.20)
+project(srp VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(SRP_BUILD_TESTS "Build the tests" ON)
+option(SRP_BUILD_BENCH "Build the benchmark programs" ON)
+option(SRP_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(SRP_NATIVE "Tune for the build machine's CPU (-march=native)" OFF)
+
+# ---- Dependencies: every one from Debian; a missing one names its package. -------------------
+find_package(PkgConfig)
+macro(srp_require found package what)
+  if(NOT ${found})
+    message(FATAL_ERROR "libsrp needs ${what}: install the Debian package '${package}' "
+                        "(or run scripts/install-deps.sh)")
+  endif()
+endmacro()
+srp_require(PkgConfig_FOUND pkg-config "pkg-config")
+find_package(Eigen3 3.3 CONFIG QUIET)
+srp_require(Eigen3_FOUND libeigen3-dev "Eigen 3")
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
+srp_require(OpenCV_FOUND libopencv-dev "OpenCV (core, imgproc, imgcodecs)")
+pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
+srp_require(OSMESA_FOUND libosmesa6-dev "OSMesa")
+find_package(assimp CONFIG QUIET)
+srp_require(assimp_FOUND libassimp-dev "assimp")
+find_package(fcl 0.7 CONFIG QUIET)
+srp_require(fcl_FOUND libfcl-dev "FCL 0.7")
+find_package(ompl QUIET)
+srp_require(OMPL_FOUND libompl-dev "OMPL (with libboost-serialization-dev, libboost-filesystem-dev, libboost-system-dev)")
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(CHOLMOD_LIBRARY cholmod)
+srp_require(CHOLMOD_LIBRARY libsuitesparse-dev "CHOLMOD (SuiteSparse)")
+srp_require(CHOLMOD_INCLUDE_DIR libsuitesparse-dev "CHOLMOD headers (SuiteSparse)")
+find_package(meshoptimizer CONFIG QUIET)
+srp_require(meshoptimizer_FOUND libmeshoptimizer-dev "meshoptimizer")
+find_package(nlohmann_json 3 CONFIG QUIET)
+srp_require(nlohmann_json_FOUND nlohmann-json3-dev "nlohmann-json")
+find_package(Threads REQUIRED)
+
+# ---- Compiler flags ---------------------------------------------------------------------------
+set(SRP_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+# -fno-math-errno lets sqrt vectorise in the likelihood and raster loops (DEPENDENCIES.md).
+set(SRP_FAST_MATH -fno-math-errno)
+if(SRP_NATIVE)
+  list(APPEND SRP_FAST_MATH -march=native)
+else()
+  # AVX2 + FMA is the baseline of the machines this runs on (x86-64-v3).
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    list(APPEND SRP_FAST_MATH -mavx2 -mfma -mf16c)
+  endif()
+endif()
+if(SRP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- The internal library (static, PIC): everything below the C boundary ---------------------
+file(GLOB SRP_INTERNAL_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/src/core/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/io/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/render/*.cpp)
+add_library(srp_internal STATIC ${SRP_INTERNAL_SOURCES})
+target_include_directories(srp_internal PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/include)
+target_compile_options(srp_internal PRIVATE ${SRP_WARNINGS} ${SRP_FAST_MATH})
+target_compile_definitions(srp_internal PUBLIC SRP_BUILDING_LIBRARY)
+target_include_directories(srp_internal SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS})
+target_link_libraries(srp_internal
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs PkgConfig::OSMESA assimp::assimp
+          meshoptimizer::meshoptimizer fcl ${CHOLMOD_LIBRARY} ${OMPL_LIBRARIES})
+set_target_properties(srp_internal PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+# ---- libsrp.so: the C ABI --------------------------------------------------------------------
+file(GLOB SRP_CAPI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/capi/*.cpp)
+add_library(srp SHARED ${SRP_CAPI_SOURCES})
+target_link_libraries(srp PRIVATE srp_internal)
+target_compile_options(srp PRIVATE ${SRP_WARNINGS})
+target_include_directories(srp PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+set_target_properties(srp PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LINK_DEPENDS ${CMAKE_SOURCE_DIR}/capi/srp.map)
+target_link_options(srp PRIVATE -Wl,--version-script=${CMAKE_SOURCE_DIR}/capi/srp.map
+                                 -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+
+# ---- the srp tool ----------------------------------------------------------------------------
+file(GLOB SRP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(srp_cli ${SRP_CLI_SOURCES})
+set_target_properties(srp_cli PROPERTIES OUTPUT_NAME srp)
+target_link_libraries(srp_cli PRIVATE srp_internal opencv_core opencv_imgproc opencv_imgcodecs)
+target_compile_options(srp_cli PRIVATE ${SRP_WARNINGS})
+
+include(GNUInstallDirs)
+install(TARGETS srp LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS srp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/srp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+if(SRP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SRP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

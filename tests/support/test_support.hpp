@@ -1,0 +1,19 @@
+// Helpers shared by the C++ tests: scratch directories, the shared data location, analytic meshes.
+#pragma once
+
+#include "model/mesh.hpp"
+
+#include <string>
+
+namespace srp::test {
+
+// A fresh, empty directory under the build tree's test-work/ for this test.
+std::string scratch_dir(const std::string& name);
+// ../shared/data when present, else "" (tests then GTEST_SKIP()).
+std::string shared_data_dir();
+// An axis-aligned cube of side `side` metres centred at the origin, 12 outward CCW triangles.
+Mesh make_cube(float side);
+// A UV sphere (closed, outward CCW) of `radius` with about 2 * rings * segments triangles.
+Mesh make_sphere(float radius, int rings, int segments);
+
+}  // namespace srp::test
