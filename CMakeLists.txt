@@ -87,6 +87,7 @@ file(GLOB SRP_CAPI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/capi/*.cpp)
 add_library(srp SHARED ${SRP_CAPI_SOURCES})
 target_link_libraries(srp PRIVATE srp_internal)
 target_compile_options(srp PRIVATE ${SRP_WARNINGS})
+target_include_directories(srp PRIVATE ${CMAKE_SOURCE_DIR})
 target_include_directories(srp PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 set_target_properties(srp PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
@@ -101,6 +102,7 @@ add_executable(srp_cli ${SRP_CLI_SOURCES})
 set_target_properties(srp_cli PROPERTIES OUTPUT_NAME srp)
 target_link_libraries(srp_cli PRIVATE srp_internal opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_options(srp_cli PRIVATE ${SRP_WARNINGS})
+target_compile_definitions(srp_cli PRIVATE SRP_DEMO_SCENE="${CMAKE_SOURCE_DIR}/data/demo_scene.json")
 
 include(GNUInstallDirs)
 install(TARGETS srp LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -210,6 +210,7 @@ typedef struct srp_object_info {
   int32_t num_lods;             /* simplified meshes, finest first */
 } srp_object_info;
 
+/* Set out->struct_size = sizeof(srp_object_info) before the call. index in [0, count). */
 SRP_API srp_status srp_catalog_object_info(const srp_catalog *catalog, int32_t index,
                                            srp_object_info *out);
 /* The grasp_index-th precomputed grasp: the gripper frame in the object frame (object_from_gripper).

@@ -1,10 +1,11 @@
 // PNG (and anything OpenCV's imgcodecs reads) in and out for depth, colour and label images.
 #pragma once
 
+#include <cstdint>  // before core/image.hpp, which uses int32_t
+
 #include "core/image.hpp"
 
 #include <array>
-#include <cstdint>
 #include <string>
 
 namespace srp {

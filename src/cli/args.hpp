@@ -1,0 +1,64 @@
+// A small flag parser for the srp tool: positionals plus --name value / --name=value / --flag.
+#pragma once
+
+#include "core/error.hpp"
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace srp::cli {
+
+class Args {
+ public:
+  // `flags` are options that take no value; every other --name takes one.
+  Args(int argc, char** argv, int first, const std::set<std::string>& flags = {}) {
+    for (int i = first; i < argc; ++i) {
+      std::string a = argv[i];
+      if (a.size() > 2 && a.compare(0, 2, "--") == 0) {
+        std::string name = a.substr(2), value;
+        const size_t eq = name.find('=');
+        if (eq != std::string::npos) {
+          value = name.substr(eq + 1);
+          name = name.substr(0, eq);
+        } else if (flags.count(name)) {
+          value = "1";
+        } else {
+          if (i + 1 >= argc) fail(SRP_E_INVALID_ARG, "--" + name + " needs a value");
+          value = argv[++i];
+        }
+        options_[name] = value;
+      } else {
+        positional_.push_back(a);
+      }
+    }
+  }
+  const std::vector<std::string>& positional() const { return positional_; }
+  bool has(const std::string& name) const { return options_.count(name) != 0; }
+  std::string get(const std::string& name, const std::string& fallback = "") const {
+    auto it = options_.find(name);
+    return it == options_.end() ? fallback : it->second;
+  }
+  int get_int(const std::string& name, int fallback) const {
+    if (!has(name)) return fallback;
+    try {
+      size_t used = 0;
+      const int v = std::stoi(get(name), &used);
+      if (used == get(name).size()) return v;
+    } catch (...) {
+    }
+    fail(SRP_E_INVALID_ARG, "--" + name + " expects an integer, got '" + get(name) + "'");
+  }
+  // Fails on any option not in `known`, so a typo is an error rather than silently ignored.
+  void allow_only(const std::set<std::string>& known) const {
+    for (const auto& kv : options_)
+      if (!known.count(kv.first)) fail(SRP_E_INVALID_ARG, "unknown option --" + kv.first);
+  }
+
+ private:
+  std::vector<std::string> positional_;
+  std::map<std::string, std::string> options_;
+};
+
+}  // namespace srp::cli

@@ -1,0 +1,29 @@
+// srp render SCENE.json: depth (16-bit PNG, millimetres), labels and an overlay PNG.
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "cli/render_scene.hpp"
+#include "io/scene_json.hpp"
+
+#include <cstdio>
+
+namespace srp::cli {
+
+int cmd_render(int argc, char** argv) {
+  Args args(argc, argv, 2);
+  args.allow_only({"catalog", "out", "backend", "lod", "color"});
+  if (args.positional().size() != 1) fail(SRP_E_INVALID_ARG, "usage: srp render SCENE.json [options]");
+  const SceneFile file = read_scene_json(args.positional()[0]);
+  const std::string catalog_path = args.get("catalog", file.catalog_path);
+  if (catalog_path.empty())
+    fail(SRP_E_INVALID_ARG, args.positional()[0] + " names no catalog: pass --catalog PATH");
+  RenderSceneOptions options;
+  options.backend = parse_backend(args.get("backend", "cpu"));
+  options.lod = args.get_int("lod", 0);
+  options.color_path = args.get("color");
+  const RenderSummary summary =
+      render_scene_to_files(file.scene, load_catalog(catalog_path), options, args.get("out", "."));
+  print_summary(summary);
+  return 0;
+}
+
+}  // namespace srp::cli

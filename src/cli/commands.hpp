@@ -1,0 +1,11 @@
+// The srp tool's subcommands. Each returns the process exit code; errors are srp::Error.
+#pragma once
+
+namespace srp::cli {
+
+int cmd_tableware(int argc, char** argv);
+int cmd_catalog(int argc, char** argv);
+int cmd_render(int argc, char** argv);
+int cmd_demo(int argc, char** argv);
+
+}  // namespace srp::cli

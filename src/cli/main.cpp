@@ -1,0 +1,50 @@
+// srp — the command-line tool over libsrp. Thin: parses flags, calls the library, writes files.
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+
+namespace {
+
+const char* kUsage =
+    "usage: srp <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  demo [--out DIR]                      write the tableware catalog, render the bundled scene,\n"
+    "                                        write depth/label/overlay PNGs (default DIR: srp-demo)\n"
+    "  tableware DIR                         write the built-in tableware set (PLY + catalog.json)\n"
+    "  catalog PATH                          list a catalog (catalog JSON or BOP models folder)\n"
+    "  render SCENE.json [--catalog PATH] [--out DIR] [--backend cpu|osmesa] [--lod K]\n"
+    "                    [--color RGB.png]   render a scene file to depth.png (mm), labels.png,\n"
+    "                                        overlay.png\n"
+    "  version                               print the library version\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  const char* cmd = argv[1];
+  try {
+    if (!std::strcmp(cmd, "version")) {
+      std::printf("srp %d.%d.%d\n", SRP_VERSION_MAJOR, SRP_VERSION_MINOR, SRP_VERSION_PATCH);
+      return 0;
+    }
+    if (!std::strcmp(cmd, "demo")) return srp::cli::cmd_demo(argc, argv);
+    if (!std::strcmp(cmd, "tableware")) return srp::cli::cmd_tableware(argc, argv);
+    if (!std::strcmp(cmd, "catalog")) return srp::cli::cmd_catalog(argc, argv);
+    if (!std::strcmp(cmd, "render")) return srp::cli::cmd_render(argc, argv);
+    std::fprintf(stderr, "srp: unknown command '%s'\n\n%s", cmd, kUsage);
+    return 2;
+  } catch (const srp::Error& e) {
+    std::fprintf(stderr, "srp %s: error: %s\n", cmd, e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "srp %s: internal error: %s\n", cmd, e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,244 @@
+// Mesh loading (assimp), binary PLY writing, simplification (meshoptimizer) and basic geometry.
+#include "model/mesh.hpp"
+
+#include "core/error.hpp"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <meshoptimizer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+namespace srp {
+
+Eigen::AlignedBox3d Mesh::bounds() const {
+  Eigen::AlignedBox3d box;  // empty
+  for (const Eigen::Vector3f& v : vertices) box.extend(v.cast<double>());
+  return box;
+}
+
+namespace {
+
+// Below this many vertices diameter() compares every pair (about 0.1 s at the limit).
+constexpr size_t kExactDiameterLimit = 20000;
+
+double exact_diameter(const std::vector<Eigen::Vector3f>& pts) {
+  // Squared distances in float are plenty for the max; the winner is recomputed in double.
+  const size_t n = pts.size();
+  float best = 0;
+  size_t bi = 0, bj = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f p = pts[i];
+    for (size_t j = i + 1; j < n; ++j) {
+      const float d = (pts[j] - p).squaredNorm();
+      if (d > best) {
+        best = d;
+        bi = i;
+        bj = j;
+      }
+    }
+  }
+  return n < 2 ? 0.0 : (pts[bi].cast<double>() - pts[bj].cast<double>()).norm();
+}
+
+}  // namespace
+
+double Mesh::diameter() const {
+  if (vertices.size() <= kExactDiameterLimit) return exact_diameter(vertices);
+  // The two ends of the diameter are extreme along the direction joining them. Collecting the
+  // extreme vertices along 256 well-spread directions (Fibonacci sphere) and comparing those
+  // pairs finds a pair at least cos(max angular gap) ~ 0.996 of the true diameter.
+  constexpr int kDirections = 256;
+  std::vector<Eigen::Vector3f> extremes;
+  extremes.reserve(2 * kDirections);
+  const double golden = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));
+  for (int k = 0; k < kDirections; ++k) {
+    const double z = 1.0 - (2.0 * k + 1.0) / kDirections;
+    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const Eigen::Vector3f dir(float(r * std::cos(golden * k)), float(r * std::sin(golden * k)), float(z));
+    size_t lo = 0, hi = 0;
+    float lo_v = std::numeric_limits<float>::infinity(), hi_v = -lo_v;
+    for (size_t i = 0; i < vertices.size(); ++i) {
+      const float d = vertices[i].dot(dir);
+      if (d < lo_v) lo_v = d, lo = i;
+      if (d > hi_v) hi_v = d, hi = i;
+    }
+    extremes.push_back(vertices[lo]);
+    extremes.push_back(vertices[hi]);
+  }
+  return exact_diameter(extremes);
+}
+
+void validate_mesh(const Mesh& mesh, const std::string& what) {
+  if (mesh.triangles.empty()) fail(SRP_E_FORMAT, what + ": mesh has no triangles");
+  if (!mesh.colors.empty() && mesh.colors.size() != mesh.vertices.size())
+    fail(SRP_E_FORMAT, what + ": " + std::to_string(mesh.colors.size()) + " colours for " +
+                           std::to_string(mesh.vertices.size()) + " vertices");
+  for (size_t i = 0; i < mesh.vertices.size(); ++i)
+    if (!mesh.vertices[i].allFinite())
+      fail(SRP_E_FORMAT, what + ": vertex " + std::to_string(i) + " is not finite");
+  const size_t n = mesh.vertices.size();
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (uint32_t idx : mesh.triangles[t])
+      if (idx >= n)
+        fail(SRP_E_FORMAT, what + ": triangle " + std::to_string(t) + " uses vertex " + std::to_string(idx) +
+                               " of " + std::to_string(n));
+}
+
+Mesh load_mesh(const std::string& path, double unit_scale) {
+  namespace fs = std::filesystem;
+  if (!std::isfinite(unit_scale) || unit_scale <= 0)
+    fail(SRP_E_INVALID_ARG, path + ": unit_scale must be finite and > 0 (got " + std::to_string(unit_scale) + ")");
+  std::error_code ec;
+  if (!fs::exists(path, ec)) fail(SRP_E_NOT_FOUND, path + ": no such mesh file");
+  if (!fs::is_regular_file(path, ec)) fail(SRP_E_IO, path + ": not a regular file");
+
+  Assimp::Importer importer;
+  // PreTransformVertices bakes the node hierarchy into the vertices (glTF/OBJ scene graphs);
+  // JoinIdenticalVertices turns STL's per-face vertices back into a shared, indexed mesh.
+  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices;
+  const aiScene* scene = importer.ReadFile(path, flags);
+  if (!scene) fail(SRP_E_FORMAT, path + ": " + importer.GetErrorString());
+
+  Mesh mesh;
+  bool any_color = false;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) any_color |= scene->mMeshes[m]->HasVertexColors(0);
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* am = scene->mMeshes[m];
+    const uint32_t base = uint32_t(mesh.vertices.size());
+    const bool has_color = am->HasVertexColors(0);
+    for (unsigned v = 0; v < am->mNumVertices; ++v) {
+      const aiVector3D& p = am->mVertices[v];
+      mesh.vertices.emplace_back(float(p.x * unit_scale), float(p.y * unit_scale), float(p.z * unit_scale));
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        fail(SRP_E_FORMAT, path + ": vertex " + std::to_string(base + v) + " is not finite");
+      if (any_color) {
+        std::array<uint8_t, 3> c{200, 200, 200};  // sub-meshes without colour get neutral grey
+        if (has_color) {
+          const aiColor4D& a = am->mColors[0][v];
+          const float ch[3] = {a.r, a.g, a.b};
+          for (int k = 0; k < 3; ++k) c[size_t(k)] = uint8_t(std::lround(std::clamp(ch[k], 0.f, 1.f) * 255.f));
+        }
+        mesh.colors.push_back(c);
+      }
+    }
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      const aiFace& face = am->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines left by Triangulate
+      std::array<uint32_t, 3> tri;
+      for (int k = 0; k < 3; ++k) {
+        if (face.mIndices[k] >= am->mNumVertices)
+          fail(SRP_E_FORMAT, path + ": face " + std::to_string(f) + " of sub-mesh " + std::to_string(m) +
+                                 " uses vertex " + std::to_string(face.mIndices[k]) + " of " +
+                                 std::to_string(am->mNumVertices));
+        tri[size_t(k)] = base + face.mIndices[k];
+      }
+      mesh.triangles.push_back(tri);
+    }
+  }
+  if (mesh.triangles.empty()) fail(SRP_E_FORMAT, path + ": mesh has no triangles");
+  validate_mesh(mesh, path);
+  return mesh;
+}
+
+namespace {
+
+void put_u32(std::string& out, uint32_t v) {
+  for (int k = 0; k < 4; ++k) out.push_back(char((v >> (8 * k)) & 0xffu));
+}
+void put_f32(std::string& out, float f) {
+  uint32_t bits;
+  std::memcpy(&bits, &f, 4);
+  put_u32(out, bits);  // explicit little-endian, whatever the host
+}
+
+}  // namespace
+
+void write_ply(const Mesh& mesh, const std::string& path, double unit_scale) {
+  if (!std::isfinite(unit_scale) || unit_scale <= 0)
+    fail(SRP_E_INVALID_ARG, path + ": unit_scale must be finite and > 0 (got " + std::to_string(unit_scale) + ")");
+  validate_mesh(mesh, path);
+  const bool color = !mesh.colors.empty();
+  std::string out;
+  out += "ply\nformat binary_little_endian 1.0\ncomment written by libsrp\n";
+  out += "element vertex " + std::to_string(mesh.vertices.size()) + "\n";
+  out += "property float x\nproperty float y\nproperty float z\n";
+  if (color) out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  out += "element face " + std::to_string(mesh.triangles.size()) + "\n";
+  out += "property list uchar int vertex_indices\nend_header\n";
+  out.reserve(out.size() + mesh.vertices.size() * 15 + mesh.triangles.size() * 13);
+  const bool unit = unit_scale == 1.0;  // keep the floats bit-exact in metres
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    for (int k = 0; k < 3; ++k)
+      put_f32(out, unit ? mesh.vertices[i][k] : float(double(mesh.vertices[i][k]) / unit_scale));
+    if (color)
+      for (uint8_t c : mesh.colors[i]) out.push_back(char(c));
+  }
+  for (const auto& t : mesh.triangles) {
+    out.push_back(char(3));
+    for (uint32_t idx : t) put_u32(out, idx);
+  }
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  if (!f) fail(SRP_E_IO, path + ": cannot open for writing");
+  f.write(out.data(), std::streamsize(out.size()));
+  f.close();
+  if (!f) fail(SRP_E_IO, path + ": write failed");
+}
+
+Mesh simplify_mesh(const Mesh& mesh, size_t target_triangles) {
+  if (target_triangles == 0) fail(SRP_E_INVALID_ARG, "simplify_mesh: target_triangles must be > 0");
+  validate_mesh(mesh, "simplify_mesh");
+  if (mesh.triangles.size() <= target_triangles) return mesh;
+
+  std::vector<unsigned> indices(mesh.triangles.size() * 3);
+  std::memcpy(indices.data(), mesh.triangles.data(), indices.size() * sizeof(unsigned));
+  const float* positions = mesh.vertices[0].data();
+  const size_t target_index = target_triangles * 3;
+  std::vector<unsigned> out(indices.size());
+  // The triangle count is the goal, so the error bound is left wide open (1 = the mesh extent);
+  // the quadric simplifier still collapses the cheapest edges first.
+  size_t n = meshopt_simplify(out.data(), indices.data(), indices.size(), positions, mesh.vertices.size(),
+                              sizeof(Eigen::Vector3f), target_index, 1.0f, 0, nullptr);
+  if (n > 2 * target_index) {
+    // Topology (borders, non-manifold seams in scans) blocked the edge collapses: the sloppy
+    // simplifier clusters vertices regardless of topology.
+    std::vector<unsigned> sloppy(indices.size());
+    const size_t m = meshopt_simplifySloppy(sloppy.data(), indices.data(), indices.size(), positions,
+                                            mesh.vertices.size(), sizeof(Eigen::Vector3f), target_index, 1.0f, nullptr);
+    if (m >= 3 && m < n) {
+      out.swap(sloppy);
+      n = m;
+    }
+  }
+  if (n < 3) return mesh;  // nothing usable came out: keep the full mesh rather than an empty one
+
+  // Keep used vertices only, numbered in order of first use (deterministic), with their colours.
+  Mesh result;
+  std::vector<uint32_t> remap(mesh.vertices.size(), UINT32_MAX);
+  const bool color = !mesh.colors.empty();
+  result.triangles.reserve(n / 3);
+  for (size_t t = 0; t + 2 < n; t += 3) {
+    if (out[t] == out[t + 1] || out[t + 1] == out[t + 2] || out[t] == out[t + 2]) continue;
+    std::array<uint32_t, 3> tri;
+    for (int k = 0; k < 3; ++k) {
+      const unsigned v = out[t + size_t(k)];
+      if (remap[v] == UINT32_MAX) {
+        remap[v] = uint32_t(result.vertices.size());
+        result.vertices.push_back(mesh.vertices[v]);
+        if (color) result.colors.push_back(mesh.colors[v]);
+      }
+      tri[size_t(k)] = remap[v];
+    }
+    result.triangles.push_back(tri);
+  }
+  if (result.triangles.empty()) return mesh;
+  return result;
+}
+
+}  // namespace srp
