@@ -70,7 +70,14 @@ file(GLOB SRP_INTERNAL_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/core/*.cpp
   ${CMAKE_SOURCE_DIR}/src/model/*.cpp
   ${CMAKE_SOURCE_DIR}/src/io/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/render/*.cpp)
+  ${CMAKE_SOURCE_DIR}/src/render/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/scene/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/task/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/sim/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/eval/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/perceive/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/motion/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/execute/*.cpp)
 add_library(srp_internal STATIC ${SRP_INTERNAL_SOURCES})
 target_include_directories(srp_internal PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/include)
 target_compile_options(srp_internal PRIVATE ${SRP_WARNINGS} ${SRP_FAST_MATH})

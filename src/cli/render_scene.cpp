@@ -1,5 +1,6 @@
 #include "cli/render_scene.hpp"
 
+#include "core/error.hpp"
 #include "io/image_io.hpp"
 
 #include <algorithm>

@@ -5,6 +5,7 @@
 
 #include "render/renderer.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace srp {
@@ -23,7 +24,16 @@ class Rasterizer {
   }
 
  private:
-  std::vector<float> scratch_;  // projected vertices, reused between calls
+  struct Target;  // the camera, buffers and row band of one call (defined in the .cpp)
+  void project_vertices(const Target& t, const RenderItem& item);
+  void draw_triangles(const Target& t, const RenderItem& item);
+  void draw_clipped(const Target& t, const uint32_t idx[3], int32_t label);
+
+  // Per-vertex scratch of the item being drawn (structure of arrays), grown once and reused:
+  // camera-frame x, y, z (for near-plane clipping) and the pixel coordinates u, v (exact on a
+  // 2^-32 px grid, see the .cpp) and 1/z used by the triangle setup.
+  std::vector<float> cx_, cy_, cz_;
+  std::vector<double> u_, v_, iz_;
 };
 
 class CpuRenderer : public DepthRenderer {

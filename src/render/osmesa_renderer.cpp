@@ -364,7 +364,7 @@ void OsmesaRenderer::render(const Camera& camera, const RenderItem* items, size_
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
-  glEnable(GL_CULL_FACE);
+  glDisable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   glFrontFace(GL_CW);  // image y is down: see the note at the top of this file
   const GLfloat clear_z[4] = {0, 0, 0, 0};
