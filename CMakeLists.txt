@@ -46,6 +46,13 @@ find_package(meshoptimizer CONFIG QUIET)
 srp_require(meshoptimizer_FOUND libmeshoptimizer-dev "meshoptimizer")
 find_package(nlohmann_json 3 CONFIG QUIET)
 srp_require(nlohmann_json_FOUND nlohmann-json3-dev "nlohmann-json")
+find_package(Bullet QUIET)
+srp_require(BULLET_FOUND libbullet-dev "Bullet physics")
+# BulletConfig.cmake gives include and library paths relative to its root.
+set(SRP_BULLET_INCLUDE_DIRS "")
+foreach(dir ${BULLET_INCLUDE_DIRS})
+  list(APPEND SRP_BULLET_INCLUDE_DIRS ${BULLET_ROOT_DIR}/${dir})
+endforeach()
 find_package(Threads REQUIRED)
 
 # ---- Compiler flags ---------------------------------------------------------------------------
@@ -80,13 +87,17 @@ file(GLOB SRP_INTERNAL_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/execute/*.cpp)
 add_library(srp_internal STATIC ${SRP_INTERNAL_SOURCES})
 target_include_directories(srp_internal PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/include)
-target_compile_options(srp_internal PRIVATE ${SRP_WARNINGS} ${SRP_FAST_MATH})
+# The -m flags are PUBLIC: they change Eigen's alignment of fixed-size types (Isometry3f is 32-byte
+# aligned with AVX, 16 without), so every target sharing srp_internal's structs (RenderItem, ...)
+# must compile with the same ones or the struct layouts differ.
+target_compile_options(srp_internal PRIVATE ${SRP_WARNINGS} PUBLIC ${SRP_FAST_MATH})
 target_compile_definitions(srp_internal PUBLIC SRP_BUILDING_LIBRARY)
-target_include_directories(srp_internal SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS})
+target_include_directories(srp_internal SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS}
+                           ${SRP_BULLET_INCLUDE_DIRS})
 target_link_libraries(srp_internal
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs PkgConfig::OSMESA assimp::assimp
-          meshoptimizer::meshoptimizer fcl ${CHOLMOD_LIBRARY} ${OMPL_LIBRARIES})
+          meshoptimizer::meshoptimizer fcl ${CHOLMOD_LIBRARY} ${OMPL_LIBRARIES} ${BULLET_LIBRARIES})
 set_target_properties(srp_internal PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 # ---- libsrp.so: the C ABI --------------------------------------------------------------------

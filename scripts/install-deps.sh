@@ -6,7 +6,7 @@ PACKAGES=(
   libeigen3-dev libopencv-dev libopencv-contrib-dev libosmesa6-dev libassimp-dev
   libfcl-dev libccd-dev libompl-dev libsuitesparse-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libmeshoptimizer-dev nlohmann-json3-dev
+  libmeshoptimizer-dev nlohmann-json3-dev libbullet-dev
   libgtest-dev googletest
 )
 missing=()

@@ -253,6 +253,20 @@ TEST(Mesh, SimplifyReachesTargetAndKeepsShapeAndColours) {
       for (uint32_t i : t) used[i] = true;
     EXPECT_EQ(std::count(used.begin(), used.end(), false), 0);
   }
+  // A triangle soup (no shared edges, so no edge can collapse) still reaches the target.
+  Mesh soup;
+  for (uint32_t t = 0; t < 3000; ++t) {
+    const Eigen::Vector3f c(float(t % 17), float(t % 31), float(t % 7));
+    soup.vertices.push_back(c);
+    soup.vertices.push_back(c + Eigen::Vector3f(0.3f, 0, 0));
+    soup.vertices.push_back(c + Eigen::Vector3f(0, 0.3f, 0.1f));
+    soup.triangles.push_back({3 * t, 3 * t + 1, 3 * t + 2});
+  }
+  const Mesh r = simplify_mesh(soup, 300);
+  EXPECT_LE(r.num_triangles(), 600u);
+  EXPECT_GE(r.num_triangles(), 30u);
+  validate_mesh(r, "soup");
+
   const Mesh same = simplify_mesh(s, 100000);
   EXPECT_EQ(same.num_triangles(), s.num_triangles());
   EXPECT_THROW(simplify_mesh(s, 0), Error);

@@ -43,7 +43,7 @@ json parse_json(const std::string& path) {
   const std::string text = read_text(path);
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
     fail(SRP_E_FORMAT, path + ": malformed JSON: " + e.what());
   }
 }

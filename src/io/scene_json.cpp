@@ -190,7 +190,7 @@ SceneFile read_scene_json(const std::string& path) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
     fail(SRP_E_FORMAT, path + ": malformed JSON: " + e.what());
   }
   SceneFile out;

@@ -29,22 +29,27 @@ namespace {
 constexpr size_t kExactDiameterLimit = 20000;
 
 double exact_diameter(const std::vector<Eigen::Vector3f>& pts) {
-  // Squared distances in float are plenty for the max; the winner is recomputed in double.
-  const size_t n = pts.size();
-  float best = 0;
-  size_t bi = 0, bj = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3f p = pts[i];
-    for (size_t j = i + 1; j < n; ++j) {
-      const float d = (pts[j] - p).squaredNorm();
-      if (d > best) {
-        best = d;
-        bi = i;
-        bj = j;
-      }
-    }
+  const Eigen::Index n = Eigen::Index(pts.size());
+  if (n < 2) return 0.0;
+  // Structure-of-arrays so that Eigen's packet max-reduction vectorises the inner loop (the
+  // expression is fused: no temporaries). Squared distances in float suffice to pick the pair;
+  // the winner is recomputed in double.
+  Eigen::ArrayXf x(n), y(n), z(n);
+  for (Eigen::Index i = 0; i < n; ++i) x[i] = pts[size_t(i)].x(), y[i] = pts[size_t(i)].y(), z[i] = pts[size_t(i)].z();
+  float best = -1;
+  Eigen::Index bi = 0;
+  for (Eigen::Index i = 0; i + 1 < n; ++i) {
+    const Eigen::Index m = n - i - 1;
+    const float d = ((x.tail(m) - x[i]).square() + (y.tail(m) - y[i]).square() + (z.tail(m) - z[i]).square()).maxCoeff();
+    if (d > best) best = d, bi = i;
   }
-  return n < 2 ? 0.0 : (pts[bi].cast<double>() - pts[bj].cast<double>()).norm();
+  size_t bj = 0;
+  double far = -1;
+  for (size_t j = 0; j < pts.size(); ++j) {
+    const double d = (pts[j].cast<double>() - pts[size_t(bi)].cast<double>()).squaredNorm();
+    if (d > far) far = d, bj = j;
+  }
+  return (pts[size_t(bi)].cast<double>() - pts[bj].cast<double>()).norm();
 }
 
 }  // namespace

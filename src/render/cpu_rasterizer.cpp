@@ -22,9 +22,12 @@
 #include "core/error.hpp"
 #include "core/thread_pool.hpp"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace srp {
@@ -70,54 +73,129 @@ inline Edge make_edge(double ui, double vi, double uj, double vj) {
   return e;
 }
 
-// Draws one projected triangle (vertices in pixel coordinates on the snapped grid, iz = 1/z) into
-// the target's rows, culling it when it faces away (non-negative area in image coordinates, whose
-// v axis points down) or covers no pixel centre of the band.
-inline void fill_triangle(const int width, const int row_begin, const int row_end, float* depth,
-                          int32_t* labels, const double* u, const double* v, const double* iz,
-                          int32_t label) {
-  const double area = (u[1] - u[0]) * (v[2] - v[0]) - (v[1] - v[0]) * (u[2] - u[0]);
-  if (!(area < 0)) return;  // back face, edge-on or NaN
-  const double umin = std::min(u[0], std::min(u[1], u[2]));
-  const double umax = std::max(u[0], std::max(u[1], u[2]));
-  const double vmin = std::min(v[0], std::min(v[1], v[2]));
-  const double vmax = std::max(v[0], std::max(v[1], v[2]));
-  const double xlo = clamp_lo(std::ceil(umin), 0.0);
-  const double xhi = clamp_hi(std::floor(umax), double(width - 1));
-  const double ylo = clamp_lo(std::ceil(vmin), double(row_begin));
-  const double yhi = clamp_hi(std::floor(vmax), double(row_end - 1));
-  if (!(xlo <= xhi && ylo <= yhi)) return;
+// Pixel bounds of a triangle within the band, as doubles (NaN-safe: a NaN gives an empty box).
+struct Box {
+  double xlo, xhi, ylo, yhi;
+  bool empty() const { return !(xlo <= xhi && ylo <= yhi); }
+};
 
-  // Orient with positive area: vertex order (0, 2, 1). Edge k is opposite oriented vertex k.
-  const int A = 0, B = 2, C = 1;
-  const Edge ea = make_edge(u[B], v[B], u[C], v[C]);
-  const Edge eb = make_edge(u[C], v[C], u[A], v[A]);
-  const Edge ec = make_edge(u[A], v[A], u[B], v[B]);
-  const double iza = iz[A], izb = iz[B], izc = iz[C];
+// Lane masks for 4 pixels, indexed by a movemask of the 4 double lanes.
+alignas(16) const int32_t kLaneMask[16][4] = {
+    {0, 0, 0, 0},   {-1, 0, 0, 0},   {0, -1, 0, 0},   {-1, -1, 0, 0},   {0, 0, -1, 0},   {-1, 0, -1, 0},
+    {0, -1, -1, 0}, {-1, -1, -1, 0}, {0, 0, 0, -1},   {-1, 0, 0, -1},   {0, -1, 0, -1},  {-1, -1, 0, -1},
+    {0, 0, -1, -1}, {-1, 0, -1, -1}, {0, -1, -1, -1}, {-1, -1, -1, -1}};
 
-  const int x0 = int(xlo), x1 = int(xhi), y0 = int(ylo), y1 = int(yhi);
+// Rasterises one front-facing triangle given in positive-area order (A, B, C) over its box, four
+// pixels of a row at a time (double lanes: the edge values must be exact, see the file comment).
+// Kept out of line so that every caller runs the very same instructions (GCC contracts a*b+c into
+// FMAs per inlined copy, and the bits must not depend on the caller).
+__attribute__((noinline)) void raster_oriented(int width, float* depth, int32_t* labels, const double* u,
+                                               const double* v, const double* iz, const Box& box,
+                                               int32_t label) {
+  const Edge ea = make_edge(u[1], v[1], u[2], v[2]);  // opposite A
+  const Edge eb = make_edge(u[2], v[2], u[0], v[0]);  // opposite B
+  const Edge ec = make_edge(u[0], v[0], u[1], v[1]);  // opposite C
+  const __m256d ndva = _mm256_set1_pd(-ea.dv), ndvb = _mm256_set1_pd(-eb.dv), ndvc = _mm256_set1_pd(-ec.dv);
+  const __m256d bua = _mm256_set1_pd(ea.bu), bub = _mm256_set1_pd(eb.bu), buc = _mm256_set1_pd(ec.bu);
+  const __m256d tha = _mm256_set1_pd(ea.thr), thb = _mm256_set1_pd(eb.thr), thc = _mm256_set1_pd(ec.thr);
+  const __m256d iza = _mm256_set1_pd(iz[0]), izb = _mm256_set1_pd(iz[1]), izc = _mm256_set1_pd(iz[2]);
+  const __m256d lanes = _mm256_setr_pd(0, 1, 2, 3);
+  const __m128 far = _mm_set1_ps(DepthRenderer::far_plane), zero = _mm_setzero_ps();
+  const __m128i lab = _mm_set1_epi32(label);
+  const int x0 = int(box.xlo), x1 = int(box.xhi), y0 = int(box.ylo), y1 = int(box.yhi);
+  // Wide boxes: narrow each row to the span between the edge crossings (conservatively, the exact
+  // per-pixel test still decides), so that big triangles do not pay for their empty box corners.
+  const bool narrow = x1 - x0 >= 8;
+  double ia = 0, ib = 0, ic = 0;
+  if (narrow) {
+    ia = ea.dv != 0 ? 1.0 / ea.dv : 0;
+    ib = eb.dv != 0 ? 1.0 / eb.dv : 0;
+    ic = ec.dv != 0 ? 1.0 / ec.dv : 0;
+  }
   for (int y = y0; y <= y1; ++y) {
     const double py = double(y);
-    const double ra = ea.du * (py - ea.bv);
-    const double rb = eb.du * (py - eb.bv);
-    const double rc = ec.du * (py - ec.bv);
+    const double ra = ea.du * (py - ea.bv), rb = eb.du * (py - eb.bv), rc = ec.du * (py - ec.bv);
+    int xs = x0, xe = x1;
+    if (narrow) {
+      // E(x) = r - dv (x - bu) crosses 0 at bu + r / dv; inside lies left of it for dv > 0.
+      double lo = box.xlo, hi = box.xhi;
+      const auto cut = [&](const Edge& e, double r, double inv) {
+        if (e.dv == 0) return;
+        const double xc = e.bu + r * inv;
+        const double slack = 1e-6 * (1.0 + std::abs(xc));
+        if (e.dv > 0) hi = std::min(hi, std::floor(xc + slack));
+        else lo = std::max(lo, std::ceil(xc - slack));
+      };
+      cut(ea, ra, ia);
+      cut(eb, rb, ib);
+      cut(ec, rc, ic);
+      if (!(lo <= hi)) continue;
+      xs = int(lo);
+      xe = int(hi);
+    }
+    const __m256d rav = _mm256_set1_pd(ra), rbv = _mm256_set1_pd(rb), rcv = _mm256_set1_pd(rc);
+    const __m256d xev = _mm256_set1_pd(double(xe));
     float* drow = depth + size_t(y) * size_t(width);
     int32_t* lrow = labels ? labels + size_t(y) * size_t(width) : nullptr;
-    for (int x = x0; x <= x1; ++x) {
-      const double px = double(x);
-      const double wa = std::fma(-ea.dv, px - ea.bu, ra);
-      const double wb = std::fma(-eb.dv, px - eb.bu, rb);
-      const double wc = std::fma(-ec.dv, px - ec.bu, rc);
-      if (!(wa >= ea.thr && wb >= eb.thr && wc >= ec.thr)) continue;
-      const double z = ((wa + wb) + wc) / std::fma(wa, iza, std::fma(wb, izb, wc * izc));
-      const float zf = float(z);
-      const float cur = drow[x];
-      if ((cur == 0.0f || zf < cur) && zf <= DepthRenderer::far_plane) {
-        drow[x] = zf;
-        if (lrow) lrow[x] = label;
+    for (int x = xs; x <= xe; x += 4) {
+      const __m256d px = _mm256_add_pd(_mm256_set1_pd(double(x)), lanes);
+      const __m256d wa = _mm256_fmadd_pd(ndva, _mm256_sub_pd(px, bua), rav);
+      const __m256d wb = _mm256_fmadd_pd(ndvb, _mm256_sub_pd(px, bub), rbv);
+      const __m256d wc = _mm256_fmadd_pd(ndvc, _mm256_sub_pd(px, buc), rcv);
+      const __m256d in = _mm256_and_pd(
+          _mm256_and_pd(_mm256_cmp_pd(wa, tha, _CMP_GE_OQ), _mm256_cmp_pd(wb, thb, _CMP_GE_OQ)),
+          _mm256_and_pd(_mm256_cmp_pd(wc, thc, _CMP_GE_OQ), _mm256_cmp_pd(px, xev, _CMP_LE_OQ)));
+      const int bits = _mm256_movemask_pd(in);
+      if (bits == 0) continue;
+      const __m256d sum = _mm256_add_pd(_mm256_add_pd(wa, wb), wc);
+      const __m256d den = _mm256_fmadd_pd(wa, iza, _mm256_fmadd_pd(wb, izb, _mm256_mul_pd(wc, izc)));
+      const __m128 zf = _mm256_cvtpd_ps(_mm256_div_pd(sum, den));
+      if (x + 3 < width) {
+        // Whole 4-pixel store: lanes outside the triangle rewrite their own value, which is safe
+        // because a row belongs to one caller.
+        const __m128 cur = _mm_loadu_ps(drow + x);
+        const __m128 nearer = _mm_or_ps(_mm_cmpeq_ps(cur, zero), _mm_cmplt_ps(zf, cur));
+        const __m128 ok = _mm_and_ps(_mm_and_ps(nearer, _mm_cmple_ps(zf, far)),
+                                     _mm_load_ps(reinterpret_cast<const float*>(kLaneMask[bits])));
+        if (_mm_movemask_ps(ok) == 0) continue;
+        _mm_storeu_ps(drow + x, _mm_blendv_ps(cur, zf, ok));
+        if (lrow) {
+          const __m128i l = _mm_loadu_si128(reinterpret_cast<const __m128i*>(lrow + x));
+          _mm_storeu_si128(reinterpret_cast<__m128i*>(lrow + x), _mm_blendv_epi8(l, lab, _mm_castps_si128(ok)));
+        }
+      } else {
+        alignas(16) float zs[4];
+        _mm_store_ps(zs, zf);
+        for (int k = 0; k < 4; ++k) {
+          if (!(bits >> k & 1)) continue;
+          const float cur = drow[x + k];
+          if ((cur == 0.0f || zs[k] < cur) && zs[k] <= DepthRenderer::far_plane) {
+            drow[x + k] = zs[k];
+            if (lrow) lrow[x + k] = label;
+          }
+        }
       }
     }
   }
+}
+
+inline Box pixel_box(double umin, double umax, double vmin, double vmax, int width, int row_begin, int row_end) {
+  return {clamp_lo(std::ceil(umin), 0.0), clamp_hi(std::floor(umax), double(width - 1)),
+          clamp_lo(std::ceil(vmin), double(row_begin)), clamp_hi(std::floor(vmax), double(row_end - 1))};
+}
+
+// Scalar entry for one projected triangle in mesh order (used by the clipping path): culls back
+// faces (non-negative area in image coordinates, whose v axis points down) and empty boxes.
+void fill_triangle(int width, int row_begin, int row_end, float* depth, int32_t* labels, const double* u,
+                   const double* v, const double* iz, int32_t label) {
+  const double area = (u[1] - u[0]) * (v[2] - v[0]) - (v[1] - v[0]) * (u[2] - u[0]);
+  if (!(area < 0)) return;  // back face, edge-on or NaN
+  const Box box = pixel_box(std::min(u[0], std::min(u[1], u[2])), std::max(u[0], std::max(u[1], u[2])),
+                            std::min(v[0], std::min(v[1], v[2])), std::max(v[0], std::max(v[1], v[2])),
+                            width, row_begin, row_end);
+  if (box.empty()) return;
+  const double ou[3] = {u[0], u[2], u[1]}, ov[3] = {v[0], v[2], v[1]}, oiz[3] = {iz[0], iz[2], iz[1]};
+  raster_oriented(width, depth, labels, ou, ov, oiz, box, label);
 }
 
 }  // namespace
@@ -154,11 +232,12 @@ void Rasterizer::project_vertices(const Target& t, const RenderItem& item) {
     ox[i] = X;
     oy[i] = Y;
     oz[i] = Z;
-    // Vertices nearer than the near plane are only used through the clipping path; projecting them
-    // at the plane keeps the (unused) values finite.
+    // A vertex nearer than the near plane gets u = NaN: the batch culling then sends each of its
+    // triangles to the clipping path, which only uses its camera-frame coordinates.
     const float zc = Z < near ? near : Z;
     const float inv = 1.0f / zc;
-    ou[i] = snap(double(fx * X * inv)) + cxq;
+    const double u = snap(double(fx * X * inv)) + cxq;
+    ou[i] = Z < near ? std::numeric_limits<double>::quiet_NaN() : u;
     ov[i] = snap(double(fy * Y * inv)) + cyq;
     oiz[i] = 1.0 / double(zc);
   }
@@ -199,23 +278,78 @@ void Rasterizer::draw_clipped(const Target& t, const uint32_t idx[3], int32_t la
   }
 }
 
+// The triangle loop. Four triangles at a time (double lanes, so that the decisions are the exact
+// ones): gather their projected vertices, test facing and box emptiness, then set up and rasterise
+// only the survivors. Most triangles of a typical render are back faces or cover no pixel centre,
+// and deciding that branch-free for four at once is what makes small renders fast.
 void Rasterizer::draw_triangles(const Target& t, const RenderItem& item) {
   const Mesh& mesh = *item.mesh;
-  const float near = DepthRenderer::near_plane;
-  const float* z = cz_.data();
+  const size_t n = mesh.triangles.size();
+  const int32_t* tri = reinterpret_cast<const int32_t*>(mesh.triangles.data());  // 3 packed uint32
   const double* u = u_.data();
   const double* v = v_.data();
   const double* iz = iz_.data();
-  for (const auto& tri : mesh.triangles) {
-    const uint32_t i0 = tri[0], i1 = tri[1], i2 = tri[2];
-    if (z[i0] < near || z[i1] < near || z[i2] < near) {
-      draw_clipped(t, tri.data(), item.label);
-      continue;
+  const __m128i stride = _mm_setr_epi32(0, 3, 6, 9);
+  const __m256d xmin = _mm256_setzero_pd(), xmax = _mm256_set1_pd(double(t.width - 1));
+  const __m256d ymin = _mm256_set1_pd(double(t.row_begin)), ymax = _mm256_set1_pd(double(t.row_end - 1));
+  alignas(32) int32_t idx[3][4];
+  alignas(32) double bx[4][4];  // xlo, xhi, ylo, yhi per lane
+  for (size_t first = 0; first < n; first += 4) {
+    const size_t count = std::min<size_t>(4, n - first);
+    __m128i i0, i1, i2;
+    if (count == 4) {
+      const int32_t* p = tri + 3 * first;
+      i0 = _mm_i32gather_epi32(p, stride, 4);
+      i1 = _mm_i32gather_epi32(p + 1, stride, 4);
+      i2 = _mm_i32gather_epi32(p + 2, stride, 4);
+    } else {  // the tail: repeat the last triangle in the unused lanes (masked out below)
+      int32_t tmp[3][4];
+      for (int k = 0; k < 4; ++k)
+        for (int c = 0; c < 3; ++c) tmp[c][k] = tri[3 * (first + std::min<size_t>(size_t(k), count - 1)) + c];
+      i0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(tmp[0]));
+      i1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(tmp[1]));
+      i2 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(tmp[2]));
     }
-    const double u3[3] = {u[i0], u[i1], u[i2]};
-    const double v3[3] = {v[i0], v[i1], v[i2]};
-    const double iz3[3] = {iz[i0], iz[i1], iz[i2]};
-    fill_triangle(t.width, t.row_begin, t.row_end, t.depth, t.labels, u3, v3, iz3, item.label);
+    const __m256d u0 = _mm256_i32gather_pd(u, i0, 8), u1 = _mm256_i32gather_pd(u, i1, 8),
+                  u2 = _mm256_i32gather_pd(u, i2, 8);
+    const __m256d v0 = _mm256_i32gather_pd(v, i0, 8), v1 = _mm256_i32gather_pd(v, i1, 8),
+                  v2 = _mm256_i32gather_pd(v, i2, 8);
+    const __m256d area = _mm256_sub_pd(_mm256_mul_pd(_mm256_sub_pd(u1, u0), _mm256_sub_pd(v2, v0)),
+                                       _mm256_mul_pd(_mm256_sub_pd(v1, v0), _mm256_sub_pd(u2, u0)));
+    const __m256d front = _mm256_cmp_pd(area, _mm256_setzero_pd(), _CMP_LT_OQ);
+    const int clip_bits = _mm256_movemask_pd(_mm256_cmp_pd(area, area, _CMP_UNORD_Q));  // u = NaN
+    // min/max return their second operand when one is NaN; NaN lanes are never front anyway.
+    const __m256d xlo = _mm256_max_pd(_mm256_ceil_pd(_mm256_min_pd(u0, _mm256_min_pd(u1, u2))), xmin);
+    const __m256d xhi = _mm256_min_pd(_mm256_floor_pd(_mm256_max_pd(u0, _mm256_max_pd(u1, u2))), xmax);
+    const __m256d ylo = _mm256_max_pd(_mm256_ceil_pd(_mm256_min_pd(v0, _mm256_min_pd(v1, v2))), ymin);
+    const __m256d yhi = _mm256_min_pd(_mm256_floor_pd(_mm256_max_pd(v0, _mm256_max_pd(v1, v2))), ymax);
+    const __m256d has_px = _mm256_and_pd(_mm256_cmp_pd(xlo, xhi, _CMP_LE_OQ), _mm256_cmp_pd(ylo, yhi, _CMP_LE_OQ));
+    const int valid = (1 << count) - 1;
+    int draw_bits = _mm256_movemask_pd(_mm256_and_pd(front, has_px)) & valid;
+    int clipped = clip_bits & valid;
+    if ((draw_bits | clipped) == 0) continue;
+    _mm_store_si128(reinterpret_cast<__m128i*>(idx[0]), i0);
+    _mm_store_si128(reinterpret_cast<__m128i*>(idx[1]), i1);
+    _mm_store_si128(reinterpret_cast<__m128i*>(idx[2]), i2);
+    _mm256_store_pd(bx[0], xlo);
+    _mm256_store_pd(bx[1], xhi);
+    _mm256_store_pd(bx[2], ylo);
+    _mm256_store_pd(bx[3], yhi);
+    while (draw_bits) {
+      const int k = __builtin_ctz(unsigned(draw_bits));
+      draw_bits &= draw_bits - 1;
+      // Positive-area order (0, 2, 1), see fill_triangle.
+      const uint32_t a = uint32_t(idx[0][k]), b = uint32_t(idx[2][k]), c = uint32_t(idx[1][k]);
+      const double ou[3] = {u[a], u[b], u[c]}, ov[3] = {v[a], v[b], v[c]}, oiz[3] = {iz[a], iz[b], iz[c]};
+      raster_oriented(t.width, t.depth, t.labels, ou, ov, oiz, Box{bx[0][k], bx[1][k], bx[2][k], bx[3][k]},
+                      item.label);
+    }
+    while (clipped) {
+      const int k = __builtin_ctz(unsigned(clipped));
+      clipped &= clipped - 1;
+      const uint32_t tri_idx[3] = {uint32_t(idx[0][k]), uint32_t(idx[1][k]), uint32_t(idx[2][k])};
+      draw_clipped(t, tri_idx, item.label);
+    }
   }
 }
 

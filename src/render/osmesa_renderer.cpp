@@ -131,6 +131,16 @@ struct OsmesaRenderer::Impl {
       backend_fail("OSMesaMakeCurrent failed");
   }
 
+  // Makes the context current for one call and releases it afterwards, so that no thread keeps a
+  // pointer to a context that another thread may destroy (Mesa flushes the previous current
+  // context when a thread makes a new one current).
+  struct Current {
+    explicit Current(Impl& im) { im.make_current(); }
+    ~Current() { OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0); }
+    Current(const Current&) = delete;
+    Current& operator=(const Current&) = delete;
+  };
+
   void create() {
     // llvmpipe's worker threads only cost time for the small renders this library does; respect a
     // value the user set.
@@ -148,7 +158,7 @@ struct OsmesaRenderer::Impl {
                            0};
     context = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!context) backend_fail("OSMesaCreateContextAttribs (OpenGL 3.3 core) returned no context");
-    make_current();
+    const Current current(*this);
     if (!glGetString(GL_VERSION))
       backend_fail("glGetString(GL_VERSION) is NULL: is libGL linked before libOSMesa?");
 
@@ -182,15 +192,16 @@ struct OsmesaRenderer::Impl {
 
   void destroy() {
     if (!context) return;
-    make_current();
-    for (auto& [mesh, g] : meshes) release(g);
-    meshes.clear();
-    glDeleteRenderbuffers(1, &rb_z);
-    glDeleteRenderbuffers(1, &rb_label);
-    glDeleteRenderbuffers(1, &rb_depth);
-    glDeleteFramebuffers(1, &fbo);
-    if (program) glDeleteProgram(program);
-    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+    {
+      const Current current(*this);
+      for (auto& [mesh, g] : meshes) release(g);
+      meshes.clear();
+      glDeleteRenderbuffers(1, &rb_z);
+      glDeleteRenderbuffers(1, &rb_label);
+      glDeleteRenderbuffers(1, &rb_depth);
+      glDeleteFramebuffers(1, &fbo);
+      if (program) glDeleteProgram(program);
+    }
     OSMesaDestroyContext(context);
     context = nullptr;
   }
@@ -337,7 +348,7 @@ void OsmesaRenderer::render(const Camera& camera, const RenderItem* items, size_
 
   std::lock_guard<std::mutex> lock(gl_mutex());
   Impl& im = *impl_;
-  im.make_current();
+  const Impl::Current current(im);
   ++im.frame;
   const int w = camera.width, h = camera.height;
   im.resize(w, h);
@@ -364,7 +375,7 @@ void OsmesaRenderer::render(const Camera& camera, const RenderItem* items, size_
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
-  glDisable(GL_CULL_FACE);
+  glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   glFrontFace(GL_CW);  // image y is down: see the note at the top of this file
   const GLfloat clear_z[4] = {0, 0, 0, 0};

@@ -1,0 +1,212 @@
+// DIGEST scene estimation (see estimator.hpp): validation, hypothesis loop with prefix sharing,
+// ranking and scoring.
+#include "perceive/estimator.hpp"
+
+#include "core/error.hpp"
+#include "core/thread_pool.hpp"
+#include "model/catalog.hpp"
+#include "perceive/likelihood.hpp"
+#include "perceive/particle_filter.hpp"
+#include "perceive/random.hpp"
+#include "perceive/table_plane.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+namespace srp {
+namespace {
+
+struct TimeoutSignal {};
+
+void check_options(const EstimateOptions& o) {
+  auto bad = [](const std::string& field, const std::string& why) { fail(SRP_E_INVALID_ARG, "options." + field + ": " + why); };
+  if (o.particles < 1 || o.particles > 1000000) bad("particles", "must be in [1, 1000000] (got " + std::to_string(o.particles) + ")");
+  if (o.iterations < 1 || o.iterations > 1000000) bad("iterations", "must be in [1, 1000000] (got " + std::to_string(o.iterations) + ")");
+  if (!(std::isfinite(o.lambda) && o.lambda > 0)) bad("lambda", "must be finite and > 0");
+  if (!(std::isfinite(o.truncation) && o.truncation > 0 && o.truncation < 10)) bad("truncation", "must be in (0, 10) metres");
+  if (o.threads < 0 || o.threads > 256) bad("threads", "must be in [0, 256]");
+  if (!std::isfinite(o.time_budget_s)) bad("time_budget_s", "must be finite");
+  if (o.max_hypotheses < 1) bad("max_hypotheses", "must be >= 1");
+  if (o.roi_side < 4 || o.roi_side > 4096) bad("roi_side", "must be in [4, 4096]");
+  if (o.coarse_roi_side < 4 || o.coarse_roi_side > 4096) bad("coarse_roi_side", "must be in [4, 4096]");
+  if (!(o.coarse_fraction >= 0 && o.coarse_fraction < 1)) bad("coarse_fraction", "must be in [0, 1)");
+  if (o.rank_side < 4 || o.rank_side > 4096) bad("rank_side", "must be in [4, 4096]");
+}
+
+// The union of the candidate boxes as a ranking view: its bounding rectangle at <= rank_side
+// pixels, the mask marking samples inside any box.
+RoiView make_rank_view(const DepthImage& depth, const Camera& camera, const std::vector<Candidate>& cands, int side) {
+  int x0 = depth.width, y0 = depth.height, x1 = 0, y1 = 0;
+  for (const auto& c : cands) {
+    x0 = std::min(x0, c.box.x);
+    y0 = std::min(y0, c.box.y);
+    x1 = std::max(x1, c.box.x + c.box.w);
+    y1 = std::max(y1, c.box.y + c.box.h);
+  }
+  const Box rect{x0, y0, x1 - x0, y1 - y0};
+  int w = 0, h = 0;
+  roi_resolution(rect, side, w, h);
+  RoiView v = make_roi_view(depth, camera, rect, w, h);
+  v.mask.assign(v.size(), 0.f);
+  const double sx = double(rect.w) / w, sy = double(rect.h) / h;
+  size_t counted = 0;
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const double u = rect.x + (i + 0.5) * sx, vv = rect.y + (j + 0.5) * sy;  // continuous coordinates
+      bool inside = false;
+      for (const auto& c : cands)
+        inside = inside || (u >= c.box.x && u < c.box.x + c.box.w && vv >= c.box.y && vv < c.box.y + c.box.h);
+      if (inside) {
+        v.mask[size_t(j) * size_t(w) + size_t(i)] = 1.f;
+        ++counted;
+      }
+    }
+  v.pixel_weight = counted ? 1.0 / double(counted) : 0.0;
+  return v;
+}
+
+uint64_t prefix_key(uint64_t seed, const Hypothesis& h, size_t len) {
+  uint64_t k = mix_seed(seed, 0xD16E57ull);
+  for (size_t i = 0; i < len; ++i) k = mix_seed(k, uint64_t(h[i]) + 1);
+  return k;
+}
+
+}  // namespace
+
+EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, const Catalog& catalog,
+                              std::vector<Detection> detections, int n_objects, const EstimateOptions& options) {
+  using clock = std::chrono::steady_clock;
+  const auto t_start = clock::now();
+  check_options(options);
+  if (!(camera.fx > 0 && camera.fy > 0 && std::isfinite(camera.fx) && std::isfinite(camera.fy) &&
+        std::isfinite(camera.cx) && std::isfinite(camera.cy) && camera.width > 0 && camera.height > 0))
+    fail(SRP_E_INVALID_ARG, "camera: intrinsics must be finite with fx, fy > 0 and a positive size");
+  if (depth.width != camera.width || depth.height != camera.height || depth.size() != size_t(depth.width) * size_t(depth.height))
+    fail(SRP_E_INVALID_ARG, "depth: " + std::to_string(depth.width) + "x" + std::to_string(depth.height) +
+                                " does not match the camera's " + std::to_string(camera.width) + "x" + std::to_string(camera.height));
+  if (n_objects < 1 || n_objects > 64) fail(SRP_E_INVALID_ARG, "n_objects: must be in [1, 64] (got " + std::to_string(n_objects) + ")");
+  bool any_depth = false;
+  for (float z : depth.pixels) any_depth = any_depth || (z > 0 && std::isfinite(z));
+  if (!any_depth) fail(SRP_E_INVALID_ARG, "depth: the image has no valid depth pixel (all zero or not finite)");
+  if (detections.empty()) fail(SRP_E_INVALID_ARG, "detections: empty (nothing to estimate)");
+  validate_detections(detections, depth.width, depth.height, catalog);
+
+  EstimateResult res;
+  res.candidates = make_candidates(detections);
+  const std::vector<Hypothesis> hyps = enumerate_hypotheses(res.candidates, n_objects, options.max_hypotheses);
+
+  FilterSettings fs;
+  fs.particles = options.particles;
+  fs.lambda = options.lambda;
+  fs.likelihood.truncation = float(options.truncation);
+  fs.roi_side = options.roi_side;
+  fs.coarse_roi_side = options.coarse_roi_side;
+  fs.coarse_fraction = options.coarse_fraction;
+  const int k_obj = int(hyps.front().size());
+  fs.iterations = std::max(1, options.iterations / k_obj);
+  std::optional<Pose> table = options.camera_from_table;
+  if (options.mode == PoseMode::ThreeDof) {
+    if (!table) {
+      TablePlaneOptions tpo;
+      tpo.seed = options.seed;
+      table = fit_table_plane(depth, camera, tpo).camera_from_table;
+    }
+    fs.three_dof = true;
+    fs.camera_from_table = *table;
+  }
+  res.scene.camera = camera;
+  res.scene.camera_from_table = table;
+
+  // Distinct filters (ordered prefixes) for the progress fraction and the sharing statistics.
+  std::set<std::vector<int>> prefixes;
+  for (const auto& h : hyps)
+    for (size_t k = 1; k <= h.size(); ++k) prefixes.insert(std::vector<int>(h.begin(), h.begin() + long(k)));
+  res.filters_needed_unshared = int(hyps.size()) * k_obj;
+  const double total_iters = double(prefixes.size()) * fs.iterations;
+
+  ThreadPool pool(options.threads);
+  std::vector<FilterScratch> scratch(size_t(pool.size()));
+  double iters_done = 0;
+  const IterationHook hook = [&]() {
+    if (options.progress && !options.progress(std::min(1.0, iters_done / total_iters)))
+      fail(SRP_E_CANCELLED, "estimate: cancelled by the progress callback");
+    if (options.time_budget_s > 0 && std::chrono::duration<double>(clock::now() - t_start).count() > options.time_budget_s)
+      throw TimeoutSignal{};
+    iters_done += 1;
+  };
+
+  std::map<std::vector<int>, ObjectEstimate> cache;
+  auto fine_mesh = [&](int object_id) -> const Mesh& {
+    const ObjectModel& m = *catalog.find(object_id);
+    return m.mesh_at_lod(m.lods.empty() ? 0 : 1);
+  };
+  const RoiView rank = make_rank_view(depth, camera, res.candidates, options.rank_side);
+  Rasterizer rank_raster;
+  std::vector<float> rank_depth(rank.size());
+  std::vector<int32_t> rank_labels(rank.size());
+  LikelihoodParams lp;
+  lp.truncation = float(options.truncation);
+
+  for (const Hypothesis& h : hyps) {
+    HypothesisResult hr;
+    hr.candidates = h;
+    std::vector<RenderItem> fixed;
+    try {
+      for (size_t k = 0; k < h.size(); ++k) {
+        const Candidate& c = res.candidates[size_t(h[k])];
+        const std::vector<int> key(h.begin(), h.begin() + long(k + 1));
+        auto it = cache.find(key);
+        if (it == cache.end()) {
+          const ObjectEstimate est = filter_object(depth, camera, *catalog.find(c.object_id), c, fixed,
+                                                   prefix_key(options.seed, h, k + 1), fs, pool, scratch, hook);
+          it = cache.emplace(key, est).first;
+          ++res.filters_run;
+        }
+        SceneObject so;
+        so.object_id = c.object_id;
+        so.camera_from_object = it->second.camera_from_object;
+        hr.objects.push_back(so);
+        RenderItem item;
+        item.mesh = &fine_mesh(c.object_id);
+        item.camera_from_object = so.camera_from_object.cast<float>();
+        item.label = int32_t(k);
+        fixed.push_back(item);
+      }
+    } catch (const TimeoutSignal&) {
+      res.timed_out = true;
+      break;
+    }
+    // Rank: the whole hypothesis over the union of all boxes; score each object by the fraction of
+    // its visible rendered samples that land within tau / 2 of an observed point.
+    std::fill(rank_depth.begin(), rank_depth.end(), 0.f);
+    std::fill(rank_labels.begin(), rank_labels.end(), -1);
+    rank_raster.rasterize(rank.camera, fixed.data(), fixed.size(), rank_depth.data(), rank_labels.data());
+    hr.cost = roi_cost(rank, rank_depth.data(), lp);
+    hr.log_likelihood = -options.lambda * hr.cost;
+    std::vector<double> seen(h.size(), 0), good(h.size(), 0);
+    for (size_t p = 0; p < rank.size(); ++p) {
+      const int32_t l = rank_labels[p];
+      if (l < 0) continue;
+      seen[size_t(l)] += 1;
+      const float o = rank.observed[p];
+      if (o > 0 && std::fabs(rank_depth[p] - o) * rank.ray_norm[p] < 0.5f * lp.truncation) good[size_t(l)] += 1;
+    }
+    for (size_t k = 0; k < h.size(); ++k) hr.objects[k].score = seen[k] > 0 ? good[k] / seen[k] : 0.0;
+    hr.complete = true;
+    res.hypotheses.push_back(std::move(hr));
+  }
+  if (res.hypotheses.empty() || (res.timed_out && !options.timeout_returns_best))
+    fail(SRP_E_TIMEOUT, "estimate: the time budget of " + std::to_string(options.time_budget_s) + " s ran out after " +
+                            std::to_string(res.hypotheses.size()) + " of " + std::to_string(hyps.size()) + " hypotheses");
+  for (size_t i = 0; i < res.hypotheses.size(); ++i)
+    if (res.best_hypothesis < 0 || res.hypotheses[i].cost < res.hypotheses[size_t(res.best_hypothesis)].cost)
+      res.best_hypothesis = int(i);
+  res.scene.objects = res.hypotheses[size_t(res.best_hypothesis)].objects;
+  if (options.progress && !options.progress(1.0)) fail(SRP_E_CANCELLED, "estimate: cancelled by the progress callback");
+  return res;
+}
+
+}  // namespace srp

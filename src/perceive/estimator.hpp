@@ -1,0 +1,81 @@
+// DIGEST scene estimation: detections -> candidates -> hypotheses -> per-hypothesis sequential
+// particle filtering on rendered depth -> ranking. The internal C++ entry point behind srp_estimate.
+//
+// Work shared between hypotheses: a hypothesis estimates its candidates in a fixed order (by
+// decreasing confidence), and the filter for its k-th candidate depends only on the ordered prefix
+// of candidates before it (their estimates are fixed as background) and on the candidate itself.
+// Results are cached by that ordered prefix, and the filter's random stream is derived from it
+// (not from the hypothesis index), so a cached result is bit-identical to a recomputed one: with m
+// candidates and N_c = 2, the C(m, 2) hypotheses need at most m - 1 first-object filters instead of
+// C(m, 2).
+//
+// Ranking: every hypothesis's final scene is rendered (finest LOD) over the union of ALL candidates'
+// boxes — the same pixels for every hypothesis, so the costs are comparable — sampled at most
+// rank_side pixels on the long side; its log-likelihood is -lambda * d there. The best is returned.
+//
+// Time budget / cancellation (checked once per filter iteration on the calling thread):
+//   - progress(fraction) returning false throws srp::Error(SRP_E_CANCELLED) within one iteration;
+//   - when time_budget_s > 0 runs out: with timeout_returns_best and at least one hypothesis
+//     complete, the best complete hypothesis is returned (timed_out = true in the result); otherwise
+//     srp::Error(SRP_E_TIMEOUT) is thrown.
+#pragma once
+
+#include "core/camera.hpp"
+#include "core/image.hpp"
+#include "core/scene.hpp"
+#include "perceive/detections.hpp"
+#include "perceive/hypotheses.hpp"
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace srp {
+
+class Catalog;
+
+enum class PoseMode { SixDof, ThreeDof };
+
+struct EstimateOptions {
+  PoseMode mode = PoseMode::SixDof;
+  int particles = 625;             // per object filter (the paper's)
+  int iterations = 400;            // per hypothesis, split evenly over its objects (the paper's)
+  double lambda = 3000;            // w = exp(-lambda * d), d the mean truncated distance in metres
+  double truncation = 0.02;        // tau, metres (likelihood.hpp)
+  uint64_t seed = 1;
+  int threads = 0;                 // 0 = all cores
+  double time_budget_s = 0;        // <= 0: none
+  bool timeout_returns_best = false;
+  uint64_t max_hypotheses = 1000;
+  int roi_side = 64;               // fine ROI sampling (pixels on the long side)
+  int coarse_roi_side = 32;        // coarse ROI sampling
+  double coarse_fraction = 0.5;    // of each object's iterations at the coarse level
+  int rank_side = 160;             // ranking render resolution (long side of the union of boxes)
+  std::optional<Pose> camera_from_table;  // 3-DoF: fitted with fit_table_plane when absent
+  std::function<bool(double)> progress;   // fraction done in [0, 1]; false = cancel
+};
+
+struct HypothesisResult {
+  Hypothesis candidates;           // indices into EstimateResult::candidates, estimation order
+  std::vector<SceneObject> objects;  // one per candidate, same order; score = inlier fraction
+  double cost = 0;                 // d over the union of boxes
+  double log_likelihood = 0;       // -lambda * cost
+  bool complete = false;           // false when the time budget stopped it
+};
+
+struct EstimateResult {
+  Scene scene;                     // the best hypothesis's objects (sorted as estimated)
+  int best_hypothesis = -1;
+  std::vector<Candidate> candidates;
+  std::vector<HypothesisResult> hypotheses;
+  int filters_run = 0;             // object filters computed (after sharing)
+  int filters_needed_unshared = 0; // sum of hypothesis sizes
+  bool timed_out = false;
+};
+
+// Validates the inputs (depth size = camera size, detections as in validate_detections, n_objects
+// in [1, 64], options in range: each SRP_E_INVALID_ARG naming the field) and estimates the scene.
+EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, const Catalog& catalog,
+                              std::vector<Detection> detections, int n_objects, const EstimateOptions& options);
+
+}  // namespace srp

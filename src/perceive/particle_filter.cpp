@@ -1,0 +1,219 @@
+// The per-object particle filter (see particle_filter.hpp for the algorithm and its guarantees).
+#include "perceive/particle_filter.hpp"
+
+#include "core/error.hpp"
+#include "core/thread_pool.hpp"
+#include "model/catalog.hpp"
+#include "perceive/random.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace srp {
+
+Box grow_box(const Box& box, double margin, int width, int height) {
+  const int gx = int(std::ceil(box.w * margin)), gy = int(std::ceil(box.h * margin));
+  const int x0 = std::max(0, box.x - gx), y0 = std::max(0, box.y - gy);
+  const int x1 = std::min(width, box.x + box.w + gx), y1 = std::min(height, box.y + box.h + gy);
+  return {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+}
+
+namespace {
+
+struct Particle {
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();   // camera_from_object translation
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+};
+
+Pose to_pose(const Particle& p) {
+  Pose pose = Pose::Identity();
+  pose.linear() = p.q.toRotationMatrix();
+  pose.translation() = p.t;
+  return pose;
+}
+
+// A rotation vector's quaternion (exact for any angle).
+Eigen::Quaterniond exp_rotation(const Eigen::Vector3d& w) {
+  const double a = w.norm();
+  if (a < 1e-12) return Eigen::Quaterniond::Identity();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(a, w / a));
+}
+
+// One fixed sampling level: the ROI view, its background render and the mesh to draw.
+struct Level {
+  RoiView view;
+  std::vector<float> background;
+  const Mesh* mesh = nullptr;
+};
+
+Level make_level(const DepthImage& depth, const Camera& camera, const Box& roi, int max_side, const Mesh& mesh,
+                 const std::vector<RenderItem>& fixed, Rasterizer& rasterizer) {
+  Level lv;
+  int w = 0, h = 0;
+  roi_resolution(roi, max_side, w, h);
+  lv.view = make_roi_view(depth, camera, roi, w, h);
+  lv.background.assign(lv.view.size(), 0.f);
+  if (!fixed.empty())
+    rasterizer.rasterize(lv.view.camera, fixed.data(), fixed.size(), lv.background.data(), nullptr);
+  lv.mesh = &mesh;
+  return lv;
+}
+
+}  // namespace
+
+ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, const ObjectModel& model,
+                             const Candidate& candidate, const std::vector<RenderItem>& fixed,
+                             uint64_t stream_key, const FilterSettings& s, ThreadPool& pool,
+                             std::vector<FilterScratch>& scratch, const IterationHook& hook) {
+  if (s.particles < 1) fail(SRP_E_INVALID_ARG, "particles: must be >= 1");
+  if (s.iterations < 1) fail(SRP_E_INVALID_ARG, "iterations: must be >= 1 per object");
+  if (scratch.size() < size_t(pool.size())) fail(SRP_E_INTERNAL, "filter_object: scratch smaller than the pool");
+  const size_t np = size_t(s.particles);
+  const Box roi = grow_box(candidate.box, s.roi_margin, depth.width, depth.height);
+  if (roi.w <= 0 || roi.h <= 0) fail(SRP_E_INVALID_ARG, "detections[" + std::to_string(candidate.detection) + "].bbox: empty inside the image");
+
+  // ---- Initialisation support: the valid observed points inside the box. ----------------------
+  std::vector<Eigen::Vector3d> seeds;
+  {
+    const Box& b = candidate.box;
+    const int step = std::max(1, int(std::sqrt(double(b.w) * b.h / 4096.0)));  // at most ~4k points
+    for (int y = b.y; y < b.y + b.h; y += step)
+      for (int x = b.x; x < b.x + b.w; x += step) {
+        const float z = depth.at(x, y);
+        if (z > 0 && std::isfinite(z)) seeds.push_back(camera.unproject(x, y, z));
+      }
+    if (seeds.empty()) {
+      // No depth in the box: place the object at the median depth of the frame along the box's rays.
+      std::vector<float> zs;
+      for (float z : depth.pixels)
+        if (z > 0 && std::isfinite(z)) zs.push_back(z);
+      if (zs.empty()) fail(SRP_E_INVALID_ARG, "depth: the image has no valid depth pixel");
+      std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
+      const double zm = zs[zs.size() / 2];
+      for (int y = b.y; y < b.y + b.h; y += step)
+        for (int x = b.x; x < b.x + b.w; x += step) seeds.push_back(camera.unproject(x, y, zm));
+    }
+  }
+  const Eigen::Vector3d centre = model.bbox.center();  // object frame
+  const Eigen::Vector3d half = model.bbox.sizes() / 2;
+  const double push_max = half.mean();
+  const double diameter = model.diameter > 0 ? model.diameter : 2 * half.norm();
+  const Pose table_from_camera = s.camera_from_table.inverse();
+  const Eigen::Vector3d table_up_cam = s.camera_from_table.linear().col(2);
+
+  auto init_particle = [&](Rng& rng) {
+    Particle p;
+    const Eigen::Vector3d& seed = seeds[rng.below(seeds.size())];
+    const double push = rng.uniform(0.0, push_max);
+    if (!s.three_dof) {
+      p.q = rng.rotation();
+      const Eigen::Vector3d c = seed + seed.normalized() * push;  // box centre, pushed along the ray
+      p.t = c - p.q * centre;
+    } else {
+      // Upright on the table: object z = table normal, yaw uniform, resting on the plane.
+      const Eigen::Vector3d st = table_from_camera * seed, cam = table_from_camera.translation();
+      Eigen::Vector2d dir(st.x() - cam.x(), st.y() - cam.y());
+      dir = dir.norm() > 1e-9 ? Eigen::Vector2d(dir.normalized()) : Eigen::Vector2d(1, 0);
+      const double yaw = rng.uniform(0.0, 6.283185307179586);
+      const Eigen::Matrix3d rz = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      const Eigen::Vector3d rc = rz * centre;
+      Eigen::Vector3d tt(st.x() + dir.x() * push - rc.x(), st.y() + dir.y() * push - rc.y(), -model.bbox.min().z());
+      Pose table_from_object = Pose::Identity();
+      table_from_object.linear() = rz;
+      table_from_object.translation() = tt;
+      const Pose cfo = s.camera_from_table * table_from_object;
+      p.q = Eigen::Quaterniond(cfo.linear());
+      p.t = cfo.translation();
+    }
+    return p;
+  };
+
+  auto diffuse = [&](const Particle& parent, Rng& rng, double sig_t, double sig_r) {
+    Particle p = parent;
+    if (!s.three_dof) {
+      const Eigen::Vector3d w(rng.normal() * sig_r, rng.normal() * sig_r, rng.normal() * sig_r);
+      const Eigen::Vector3d dt(rng.normal() * sig_t, rng.normal() * sig_t, rng.normal() * sig_t);
+      const Eigen::Vector3d c_before = parent.t + parent.q * centre;
+      p.q = (exp_rotation(w) * parent.q).normalized();
+      p.t = c_before + dt - p.q * centre;  // rotate about the box centre
+    } else {
+      const double dx = rng.normal() * sig_t, dy = rng.normal() * sig_t, dyaw = rng.normal() * sig_r;
+      const Eigen::Vector3d c_before = parent.t + parent.q * centre;
+      const Eigen::Quaterniond rq(Eigen::AngleAxisd(dyaw, table_up_cam));
+      p.q = (rq * parent.q).normalized();
+      const Eigen::Vector3d shift = s.camera_from_table.linear() * Eigen::Vector3d(dx, dy, 0);
+      p.t = c_before + shift - p.q * centre;
+    }
+    return p;
+  };
+
+  // ---- Levels: coarse (coarsest LOD, small ROI) then fine (finest LOD, full ROI). ---------------
+  const int n_iter = s.iterations;
+  const int n_coarse = std::clamp(int(std::floor(n_iter * s.coarse_fraction)), 0, n_iter - 1);
+  const int n_lods = int(model.lods.size());
+  const Mesh& fine_mesh = model.mesh_at_lod(n_lods > 0 ? 1 : 0);
+  const Mesh& coarse_mesh = model.mesh_at_lod(n_lods > 0 ? n_lods : 0);
+  Level levels[2];
+  levels[1] = make_level(depth, camera, roi, s.roi_side, fine_mesh, fixed, scratch[0].rasterizer);
+  if (n_coarse > 0) levels[0] = make_level(depth, camera, roi, s.coarse_roi_side, coarse_mesh, fixed, scratch[0].rasterizer);
+  for (auto& sc : scratch) sc.depth.resize(std::max(sc.depth.size(), levels[1].view.size()));
+
+  std::vector<Particle> cur(np), parents(np);
+  std::vector<double> cost(np), logw(np);
+  std::vector<uint32_t> pick(np);
+  ObjectEstimate best;
+  best.cost = INFINITY;
+
+  const size_t grain = std::max<size_t>(8, np / size_t(4 * pool.size()) + 1);
+  for (int it = 0; it < n_iter; ++it) {
+    if (hook) hook();
+    const Level& lv = levels[it < n_coarse ? 0 : 1];
+    const double a = n_iter > 1 ? double(it) / double(n_iter - 1) : 1.0;
+    const double sig_t = diameter * s.sigma_t_start * std::pow(s.sigma_t_end / s.sigma_t_start, a);
+    const double sig_r = s.sigma_r_start * std::pow(s.sigma_r_end / s.sigma_r_start, a);
+    const uint64_t it_key = mix_seed(stream_key, uint64_t(it));
+    pool.parallel_for(np, grain, [&](size_t b, size_t e, int slot) {
+      FilterScratch& sc = scratch[size_t(slot)];
+      const size_t n = lv.view.size();
+      for (size_t j = b; j < e; ++j) {
+        Rng rng(mix_seed(it_key, j));
+        cur[j] = it == 0 ? init_particle(rng) : diffuse(parents[j], rng, sig_t, sig_r);
+        std::memcpy(sc.depth.data(), lv.background.data(), n * sizeof(float));
+        RenderItem item;
+        item.mesh = lv.mesh;
+        item.camera_from_object = to_pose(cur[j]).cast<float>();
+        item.label = 0;
+        sc.rasterizer.rasterize(lv.view.camera, &item, 1, sc.depth.data(), nullptr);
+        cost[j] = roi_cost(lv.view, sc.depth.data(), s.likelihood);
+      }
+    });
+    // Serial part: best so far, normalised weights, systematic resampling.
+    size_t jbest = 0;
+    for (size_t j = 1; j < np; ++j)
+      if (cost[j] < cost[jbest]) jbest = j;
+    if (it >= n_coarse && cost[jbest] < best.cost) {
+      best.cost = cost[jbest];
+      best.camera_from_object = to_pose(cur[jbest]);
+    }
+    if (it + 1 == n_iter) break;
+    double wsum = 0;
+    for (size_t j = 0; j < np; ++j) {
+      logw[j] = std::exp(-s.lambda * (cost[j] - cost[jbest]));  // max log-weight subtracted: in (0, 1]
+      wsum += logw[j];
+    }
+    Rng rr(mix_seed(it_key, 0xFFFFFFFFull + np));
+    const double stepw = wsum / double(np);
+    double u = rr.uniform() * stepw, acc = logw[0];
+    size_t k = 0;
+    for (size_t j = 0; j < np; ++j) {
+      while (u > acc && k + 1 < np) acc += logw[++k];
+      pick[j] = uint32_t(k);
+      u += stepw;
+    }
+    for (size_t j = 0; j < np; ++j) parents[j] = cur[pick[j]];
+  }
+  return best;
+}
+
+}  // namespace srp

@@ -1,0 +1,76 @@
+// The per-object particle filter of DIGEST (iterated likelihood weighting, the paper's "Bootstrap
+// Filtering for Pose Estimation"): one object of a hypothesis, the objects before it fixed and
+// rendered once as a background depth.
+//
+// Per iteration: every particle is diffused (annealed zero-mean Gaussian noise: translation per axis,
+// rotation as a random axis-angle about the object's box centre; in 3-DoF mode x, y in the table
+// plane and yaw about the table normal), rendered in the detection's region of interest over the
+// background, and scored by the truncated depth distance d (likelihood.hpp); log-weights
+// -lambda * d are normalised stably (max subtracted) and systematic resampling picks the parents of
+// the next iteration. Coarse-to-fine: the first `coarse_fraction` of the iterations render the
+// coarsest LOD into a ROI of at most coarse_roi_side pixels, the rest the finest LOD at roi_side.
+// The result is the lowest-d particle of the fine stage.
+//
+// Deterministic: every random draw of particle j at iteration t comes from the stream
+// (stream_key, t, j), and resampling from (stream_key, t), so the result does not depend on the
+// number of threads. Allocation happens once per call, never per particle.
+#pragma once
+
+#include "core/camera.hpp"
+#include "core/image.hpp"
+#include "core/pose.hpp"
+#include "perceive/hypotheses.hpp"
+#include "perceive/likelihood.hpp"
+#include "render/cpu_rasterizer.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace srp {
+
+class ThreadPool;
+struct ObjectModel;
+
+struct FilterSettings {
+  int particles = 625;
+  int iterations = 100;            // this object's share
+  double lambda = 3000;            // per metre of mean pixel distance
+  LikelihoodParams likelihood;
+  bool three_dof = false;          // upright on the table, yaw free (needs camera_from_table)
+  Pose camera_from_table = Pose::Identity();
+  // Diffusion, annealed geometrically from *_start to *_end over the iterations. Translation as a
+  // fraction of the object's diameter, rotation in radians.
+  double sigma_t_start = 0.08, sigma_t_end = 0.004;
+  double sigma_r_start = 0.35, sigma_r_end = 0.015;
+  double roi_margin = 0.1;         // the ROI is the box grown by this fraction on each side
+  int roi_side = 64, coarse_roi_side = 32;
+  double coarse_fraction = 0.5;
+};
+
+// Per-thread scratch: a rasterizer and a depth buffer (grown once, reused).
+struct FilterScratch {
+  Rasterizer rasterizer;
+  std::vector<float> depth;
+};
+
+struct ObjectEstimate {
+  Pose camera_from_object = Pose::Identity();
+  double cost = 0;  // d of the returned particle at the fine level
+};
+
+// Called once per iteration on the calling thread; returning false stops the filter, which then
+// throws the Error the hook chooses (the hook itself throws: SRP_E_CANCELLED / SRP_E_TIMEOUT).
+using IterationHook = std::function<void()>;
+
+// `fixed`: the already-estimated objects (rendered as background). scratch.size() >= pool.size().
+ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, const ObjectModel& model,
+                             const Candidate& candidate, const std::vector<RenderItem>& fixed,
+                             uint64_t stream_key, const FilterSettings& settings, ThreadPool& pool,
+                             std::vector<FilterScratch>& scratch, const IterationHook& hook);
+
+// The ROI the filter uses for a box: grown by `margin` on each side, clipped to the image.
+Box grow_box(const Box& box, double margin, int width, int height);
+
+}  // namespace srp

@@ -1,0 +1,40 @@
+// Forward state-space search over a ground task: breadth-first (the paper's planner; optimal in
+// plan length), A* with h_FF (f = g + h; h_FF is not admissible, so plans are short but not
+// guaranteed shortest) and greedy best-first with h_FF. Node and time limits.
+#pragma once
+
+#include "task/grounding.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace srp::task {
+
+enum class Planner { BFS, AStar, GBFS };
+
+struct SearchOptions {
+  Planner planner = Planner::AStar;
+  size_t max_nodes = 500000;  // distinct states stored (generated); 0 = no limit
+  double time_limit_s = 30;   // <= 0: no limit
+};
+
+enum class SearchStatus {
+  Solved,
+  Unsolvable,  // the reachable state space was exhausted (or the goal is relaxed-unreachable)
+  NodeLimit,
+  TimeLimit,
+};
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::Unsolvable;
+  std::vector<int> plan;  // ground action indices
+  size_t expanded = 0, generated = 0;
+  double seconds = 0;
+};
+
+SearchResult search(const GroundTask& task, const SearchOptions& options);
+
+const char* to_string(Planner planner);
+const char* to_string(SearchStatus status);
+
+}  // namespace srp::task
