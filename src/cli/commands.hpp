@@ -7,5 +7,7 @@ int cmd_tableware(int argc, char** argv);
 int cmd_catalog(int argc, char** argv);
 int cmd_render(int argc, char** argv);
 int cmd_demo(int argc, char** argv);
+int cmd_gen(int argc, char** argv);
+int cmd_eval(int argc, char** argv);
 
 }  // namespace srp::cli

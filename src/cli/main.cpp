@@ -19,6 +19,12 @@ const char* kUsage =
     "  render SCENE.json [--catalog PATH] [--out DIR] [--backend cpu|osmesa] [--lod K]\n"
     "                    [--color RGB.png]   render a scene file to depth.png (mm), labels.png,\n"
     "                                        overlay.png\n"
+    "  gen SET OUT_DIR [--seed S] [--catalog PATH|tableware] [--scenes N] [--images K]\n"
+    "      [--det-jitter F] [--det-confusion P] [--det-false-positives K]\n"
+    "                                        write a synthetic BOP benchmark set: household-3dof,\n"
+    "                                        clutter-6dof or tray (physically settled, Kinect noise)\n"
+    "  eval DATASET RESULTS.csv [--json]    pose errors of a BOP results CSV: the (dt, dtheta) grid,\n"
+    "                                        BOP AR (VSD, MSSD, MSPD) and run time\n"
     "  version                               print the library version\n";
 
 }  // namespace
@@ -38,6 +44,8 @@ int main(int argc, char** argv) {
     if (!std::strcmp(cmd, "tableware")) return srp::cli::cmd_tableware(argc, argv);
     if (!std::strcmp(cmd, "catalog")) return srp::cli::cmd_catalog(argc, argv);
     if (!std::strcmp(cmd, "render")) return srp::cli::cmd_render(argc, argv);
+    if (!std::strcmp(cmd, "gen")) return srp::cli::cmd_gen(argc, argv);
+    if (!std::strcmp(cmd, "eval")) return srp::cli::cmd_eval(argc, argv);
     std::fprintf(stderr, "srp: unknown command '%s'\n\n%s", cmd, kUsage);
     return 2;
   } catch (const srp::Error& e) {

@@ -108,15 +108,18 @@ EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, con
   const int k_obj = int(hyps.front().size());
   fs.iterations = std::max(1, options.iterations / k_obj);
   std::optional<Pose> table = options.camera_from_table;
-  if (options.mode == PoseMode::ThreeDof) {
-    if (!table) {
-      TablePlaneOptions tpo;
-      tpo.seed = options.seed;
+  if (!table && (options.mode == PoseMode::ThreeDof || options.table_background)) {
+    TablePlaneOptions tpo;
+    tpo.seed = options.seed;
+    try {
       table = fit_table_plane(depth, camera, tpo).camera_from_table;
+    } catch (const Error& e) {
+      if (options.mode == PoseMode::ThreeDof || e.code() != SRP_E_NO_SOLUTION) throw;
     }
-    fs.three_dof = true;
-    fs.camera_from_table = *table;
   }
+  if (table) fs.camera_from_table = *table;
+  fs.three_dof = options.mode == PoseMode::ThreeDof;
+  fs.table_background = table.has_value() && options.table_background;
   res.scene.camera = camera;
   res.scene.camera_from_table = table;
 
@@ -181,7 +184,10 @@ EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, con
     }
     // Rank: the whole hypothesis over the union of all boxes; score each object by the fraction of
     // its visible rendered samples that land within tau / 2 of an observed point.
-    std::fill(rank_depth.begin(), rank_depth.end(), 0.f);
+    if (fs.table_background)
+      plane_depth(rank.camera, fs.camera_from_table, rank_depth.data());
+    else
+      std::fill(rank_depth.begin(), rank_depth.end(), 0.f);
     std::fill(rank_labels.begin(), rank_labels.end(), -1);
     rank_raster.rasterize(rank.camera, fixed.data(), fixed.size(), rank_depth.data(), rank_labels.data());
     hr.cost = roi_cost(rank, rank_depth.data(), lp);

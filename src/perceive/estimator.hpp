@@ -40,7 +40,7 @@ struct EstimateOptions {
   PoseMode mode = PoseMode::SixDof;
   int particles = 625;             // per object filter (the paper's)
   int iterations = 400;            // per hypothesis, split evenly over its objects (the paper's)
-  double lambda = 3000;            // w = exp(-lambda * d), d the mean truncated distance in metres
+  double lambda = 10000;           // w = exp(-lambda * d), d the mean truncated distance in metres
   double truncation = 0.02;        // tau, metres (likelihood.hpp)
   uint64_t seed = 1;
   int threads = 0;                 // 0 = all cores
@@ -51,7 +51,9 @@ struct EstimateOptions {
   int coarse_roi_side = 32;        // coarse ROI sampling
   double coarse_fraction = 0.5;    // of each object's iterations at the coarse level
   int rank_side = 160;             // ranking render resolution (long side of the union of boxes)
-  std::optional<Pose> camera_from_table;  // 3-DoF: fitted with fit_table_plane when absent
+  std::optional<Pose> camera_from_table;  // fitted with fit_table_plane when absent (3-DoF: required
+                                          // to succeed; 6-DoF: used when a plane is found)
+  bool table_background = true;    // render the table plane behind the objects in the likelihood
   std::function<bool(double)> progress;   // fraction done in [0, 1]; false = cancel
 };
 

@@ -47,15 +47,24 @@ RoiView make_roi_view(const DepthImage& depth, const Camera& camera, const Box& 
   return v;
 }
 
+void plane_depth(const Camera& camera, const Pose& camera_from_plane, float* out) {
+  const Eigen::Vector3d n = camera_from_plane.linear().col(2), p0 = camera_from_plane.translation();
+  const double np0 = n.dot(p0);
+  for (int j = 0; j < camera.height; ++j)
+    for (int i = 0; i < camera.width; ++i) {
+      const Eigen::Vector3d d((i - camera.cx) / camera.fx, (j - camera.cy) / camera.fy, 1.0);
+      const double nd = n.dot(d);
+      const double z = std::fabs(nd) > 1e-12 ? np0 / nd : -1.0;
+      out[size_t(j) * size_t(camera.width) + size_t(i)] = (z > 0 && z < 20.0) ? float(z) : 0.f;
+    }
+}
+
 namespace {
 
 inline float pixel_cost(float o, float r, float ray, float tau) {
-  const float half = 0.5f * tau;
-  const float e = (r - o) * ray;
-  const float front = std::min(-e, tau), behind = std::min(e, half);
-  const float both = e <= 0.f ? front : behind;
+  const float both = std::min(std::fabs(r - o) * ray, tau);
   const bool ho = o > 0.f, hr = r > 0.f;
-  return ho ? (hr ? both : half) : (hr ? 0.25f * tau : 0.f);
+  return ho ? (hr ? both : tau) : (hr ? 0.25f * tau : 0.f);
 }
 
 // Sums 8 interleaved lanes (the compiler turns the lane loop into one AVX2 vector, which a plain

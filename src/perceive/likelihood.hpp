@@ -5,23 +5,24 @@
 // Per pixel, with o the observed and r the rendered depth (0 = none) and ||ray|| the length of the
 // pixel's ray at unit depth, |r - o| * ||ray|| is exactly the Euclidean distance between the two
 // back-projected points (they lie on the same ray). The cost of a pixel:
-//   o > 0, r > 0, r <= o (rendered in front, or on it):  min((o - r) ||ray||, tau)
-//       — a surface in front of what the sensor saw is a free-space violation: up to the full tau;
-//   o > 0, r > o (rendered behind the observed surface):   min((r - o) ||ray||, tau / 2)
-//       — something unmodelled may occlude it: never worse than leaving the point unexplained;
-//   o > 0, r = 0 (an observed point nothing explains):      tau / 2;
-//   o = 0, r > 0 (rendered where the sensor has no depth):  tau / 4 (missing depth is common at
-//       edges and on dark or shiny surfaces; a small cost keeps objects from hiding in holes);
-//   o = 0, r = 0:                                           0.
-// So covering an observed point with a matching surface gains up to tau / 2, and covering the
-// table beside the object with a floating surface loses tau / 2: the silhouette and the depth both
-// count, and outliers (sensor noise, unmodelled clutter) cost a bounded amount. Truncation tau
-// defaults to 2 cm. d is the MEAN of the pixel costs over the ROI (metres), so lambda does not
-// depend on the ROI's size or on its sampling resolution (coarse-to-fine changes it).
+//   o > 0, r > 0:  min(|r - o| * ||ray||, tau)   (truncated: sensor outliers and unmodelled
+//                                                   clutter cost a bounded amount);
+//   o > 0, r = 0:  tau    (an observed point nothing explains: as bad as a wrong surface, so that
+//                          no hypothesis gains by hiding its object outside the view);
+//   o = 0, r > 0:  tau/4  (rendered where the sensor has no depth: missing depth is common at edges
+//                          and on dark or shiny surfaces; a small cost keeps objects out of holes);
+//   o = 0, r = 0:  0.
+// The rendered depth is the object over a background: the objects already fixed and, when known,
+// the table plane (plane_depth). With the table in the background, an object covering table pixels
+// with a floating surface loses up to tau per pixel and one explaining its own pixels gains up to
+// tau: silhouette and depth both count. Truncation tau defaults to 2 cm. d is the MEAN of the pixel
+// costs over the ROI (metres), so lambda depends neither on the ROI's size nor on its sampling
+// resolution (coarse-to-fine changes it).
 #pragma once
 
 #include "core/camera.hpp"
 #include "core/image.hpp"
+#include "core/pose.hpp"
 #include "perceive/detections.hpp"
 
 #include <vector>
@@ -51,6 +52,10 @@ RoiView make_roi_view(const DepthImage& depth, const Camera& camera, const Box& 
 // The largest out_w x out_h <= max_side on the long side with the box's aspect ratio, never above
 // the box's own resolution.
 void roi_resolution(const Box& box, int max_side, int& out_w, int& out_h);
+
+// Depth of the plane z = 0 of camera_from_plane along each pixel ray of `camera` (0 where the ray
+// does not hit it in front of the camera within 20 m), width * height values.
+void plane_depth(const Camera& camera, const Pose& camera_from_plane, float* out);
 
 // d: the mean pixel cost (metres) of `rendered` (view.size() depths) against the view.
 double roi_cost(const RoiView& view, const float* rendered, const LikelihoodParams& params);

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <cstdio>
+#include <cstdlib>
 
 namespace srp {
 
@@ -48,12 +50,13 @@ struct Level {
 };
 
 Level make_level(const DepthImage& depth, const Camera& camera, const Box& roi, int max_side, const Mesh& mesh,
-                 const std::vector<RenderItem>& fixed, Rasterizer& rasterizer) {
+                 const std::vector<RenderItem>& fixed, const FilterSettings& s, Rasterizer& rasterizer) {
   Level lv;
   int w = 0, h = 0;
   roi_resolution(roi, max_side, w, h);
   lv.view = make_roi_view(depth, camera, roi, w, h);
   lv.background.assign(lv.view.size(), 0.f);
+  if (s.table_background) plane_depth(lv.view.camera, s.camera_from_table, lv.background.data());
   if (!fixed.empty())
     rasterizer.rasterize(lv.view.camera, fixed.data(), fixed.size(), lv.background.data(), nullptr);
   lv.mesh = &mesh;
@@ -155,8 +158,8 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
   const Mesh& fine_mesh = model.mesh_at_lod(n_lods > 0 ? 1 : 0);
   const Mesh& coarse_mesh = model.mesh_at_lod(n_lods > 0 ? n_lods : 0);
   Level levels[2];
-  levels[1] = make_level(depth, camera, roi, s.roi_side, fine_mesh, fixed, scratch[0].rasterizer);
-  if (n_coarse > 0) levels[0] = make_level(depth, camera, roi, s.coarse_roi_side, coarse_mesh, fixed, scratch[0].rasterizer);
+  levels[1] = make_level(depth, camera, roi, s.roi_side, fine_mesh, fixed, s, scratch[0].rasterizer);
+  if (n_coarse > 0) levels[0] = make_level(depth, camera, roi, s.coarse_roi_side, coarse_mesh, fixed, s, scratch[0].rasterizer);
   for (auto& sc : scratch) sc.depth.resize(std::max(sc.depth.size(), levels[1].view.size()));
 
   std::vector<Particle> cur(np), parents(np);
@@ -196,6 +199,7 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
       best.cost = cost[jbest];
       best.camera_from_object = to_pose(cur[jbest]);
     }
+    if (getenv("PFDBG") && it % 10 == 0) { double mc = 0; for (double c : cost) mc += c; fprintf(stderr, "it %d best %f mean %f sig_t %f t %f %f %f\n", it, cost[jbest], mc / np, sig_t, cur[jbest].t.x(), cur[jbest].t.y(), cur[jbest].t.z()); }
     if (it + 1 == n_iter) break;
     double wsum = 0;
     for (size_t j = 0; j < np; ++j) {

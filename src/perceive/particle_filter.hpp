@@ -36,10 +36,11 @@ struct ObjectModel;
 struct FilterSettings {
   int particles = 625;
   int iterations = 100;            // this object's share
-  double lambda = 3000;            // per metre of mean pixel distance
+  double lambda = 10000;           // per metre of mean pixel distance
   LikelihoodParams likelihood;
   bool three_dof = false;          // upright on the table, yaw free (needs camera_from_table)
   Pose camera_from_table = Pose::Identity();
+  bool table_background = false;   // render the table plane (camera_from_table) as background
   // Diffusion, annealed geometrically from *_start to *_end over the iterations. Translation as a
   // fraction of the object's diameter, rotation in radians.
   double sigma_t_start = 0.08, sigma_t_end = 0.004;

@@ -179,6 +179,12 @@ __attribute__((noinline)) void raster_oriented(int width, float* depth, int32_t*
   }
 }
 
+// vgatherdpd with an explicit source (the plain intrinsic leaves it undefined, which GCC warns about).
+inline __m256d gather(const double* base, __m128i idx) {
+  const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+  return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, idx, all, 8);
+}
+
 inline Box pixel_box(double umin, double umax, double vmin, double vmax, int width, int row_begin, int row_end) {
   return {clamp_lo(std::ceil(umin), 0.0), clamp_hi(std::floor(umax), double(width - 1)),
           clamp_lo(std::ceil(vmin), double(row_begin)), clamp_hi(std::floor(vmax), double(row_end - 1))};
@@ -310,10 +316,8 @@ void Rasterizer::draw_triangles(const Target& t, const RenderItem& item) {
       i1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(tmp[1]));
       i2 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(tmp[2]));
     }
-    const __m256d u0 = _mm256_i32gather_pd(u, i0, 8), u1 = _mm256_i32gather_pd(u, i1, 8),
-                  u2 = _mm256_i32gather_pd(u, i2, 8);
-    const __m256d v0 = _mm256_i32gather_pd(v, i0, 8), v1 = _mm256_i32gather_pd(v, i1, 8),
-                  v2 = _mm256_i32gather_pd(v, i2, 8);
+    const __m256d u0 = gather(u, i0), u1 = gather(u, i1), u2 = gather(u, i2);
+    const __m256d v0 = gather(v, i0), v1 = gather(v, i1), v2 = gather(v, i2);
     const __m256d area = _mm256_sub_pd(_mm256_mul_pd(_mm256_sub_pd(u1, u0), _mm256_sub_pd(v2, v0)),
                                        _mm256_mul_pd(_mm256_sub_pd(v1, v0), _mm256_sub_pd(u2, u0)));
     const __m256d front = _mm256_cmp_pd(area, _mm256_setzero_pd(), _CMP_LT_OQ);

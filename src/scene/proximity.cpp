@@ -72,7 +72,30 @@ std::vector<std::pair<int, int>> near_pairs(const Scene& scene, const std::vecto
       }
       out.emplace_back(parent, child);
     }
-  return out;
+  // One parent per child (an item lies in one region at a time, see default_domain.hpp): declared
+  // pairs win; otherwise a parent that carries another candidate (the plate under the bowl) yields
+  // to it, and the nearest remaining centroid wins.
+  const size_t n_declared = std::min(out.size(), rule.declared.size());
+  std::vector<std::pair<int, int>> kept(out.begin(), out.begin() + long(n_declared));
+  for (size_t i = n_declared; i < out.size(); ++i) {
+    const auto [p, c] = out[i];
+    bool drop = false;
+    for (size_t k = 0; k < n_declared; ++k) drop = drop || out[k].second == c;
+    for (size_t j = n_declared; j < out.size() && !drop; ++j) {
+      if (j == i || out[j].second != c) continue;
+      const int q = out[j].first;
+      const auto& aq = ancestors[size_t(q)];
+      const bool q_on_p = std::find(aq.begin(), aq.end(), p) != aq.end();
+      const double dp = (g[size_t(p)].centroid - g[size_t(c)].centroid).head<2>().norm();
+      const double dq = (g[size_t(q)].centroid - g[size_t(c)].centroid).head<2>().norm();
+      const auto& ap = ancestors[size_t(p)];
+      const bool p_on_q = std::find(ap.begin(), ap.end(), q) != ap.end();
+      if (q_on_p) drop = true;
+      else if (!p_on_q && (dq < dp || (dq == dp && j < i))) drop = true;
+    }
+    if (!drop) kept.emplace_back(p, c);
+  }
+  return kept;
 }
 
 }  // namespace srp::scene

@@ -5,7 +5,9 @@
 //    the region (cylinder or box, in p's frame);
 //  - otherwise near(p, c) iff the table-plane distance of the centroids < distance_factor (r_p + r_c),
 //    r = footprint radii; the pair then gets one direction only: the larger footprint is the parent;
-//  - pairs declared by the user, (parent id, child id), are near whatever the geometry says.
+//  - pairs declared by the user, (parent id, child id), are near whatever the geometry says;
+//  - one parent per child: a declared pair wins; else a candidate parent that carries another
+//    candidate (the plate under the bowl) yields to it, and the nearest centroid wins.
 #pragma once
 
 #include "scene/scene_graph.hpp"

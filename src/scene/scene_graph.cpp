@@ -191,7 +191,7 @@ SceneGraph build_scene_graph(const Catalog& catalog, const Scene& scene, const S
     if (s >= 0) g.nodes[size_t(s) + 1].clear = false;
   }
   // Proximity through virtual nodes.
-  std::vector<std::vector<int>> ancestors(size_t(n));
+  std::vector<std::vector<int>> ancestors(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i)
     for (int s = support[size_t(i)], guard = 0; s >= 0 && guard < n; s = support[size_t(s)], ++guard)
       ancestors[size_t(i)].push_back(s);

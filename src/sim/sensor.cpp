@@ -3,6 +3,8 @@
 
 #include "core/error.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 
