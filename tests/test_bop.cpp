@@ -98,11 +98,12 @@ TEST(Bop, SceneCameraRoundTrip) {
     ASSERT_EQ(r.camera_from_world.has_value(), c.camera_from_world.has_value());
     if (c.camera_from_world) expect_pose_near(*r.camera_from_world, *c.camera_from_world);
   }
-  // Image ids in numeric order ("2" before "10"), and deterministic bytes.
+  // Image ids in numeric order ("2" before "10"), and deterministic bytes. (Re-writing what was
+  // read back may differ in a rotation's last bit: reading re-orthonormalises it.)
   const std::string text = slurp(dir + "/scene_camera.json");
   EXPECT_LT(text.find("\"2\""), text.find("\"10\""));
   EXPECT_LT(text.find("\"10\""), text.find("\"1234\""));
-  write_scene_camera(back, dir + "/again.json");
+  write_scene_camera(cams, dir + "/again.json");
   EXPECT_EQ(slurp(dir + "/again.json"), text);
 }
 
@@ -123,7 +124,7 @@ TEST(Bop, SceneGtRoundTrip) {
       expect_pose_near(back.at(id)[k].camera_from_model, list[k].camera_from_model);
     }
   }
-  write_scene_gt(back, dir + "/again.json");
+  write_scene_gt(gt, dir + "/again.json");
   EXPECT_EQ(slurp(dir + "/again.json"), slurp(dir + "/scene_gt.json"));
 
   // Millimetres on disk.
@@ -204,7 +205,7 @@ TEST(Bop, ResultsCsvRoundTrip) {
     EXPECT_EQ(back[i].time, res[i].time);
     expect_pose_near(back[i].camera_from_model, res[i].camera_from_model);
   }
-  write_results_csv(back, dir + "/again.csv");
+  write_results_csv(res, dir + "/again.csv");
   EXPECT_EQ(slurp(dir + "/again.csv"), text);
 
   // A hand-written file in the BOP toolkit's style: CRLF, spaces, millimetres, rounded rotation.

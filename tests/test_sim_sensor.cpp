@@ -69,12 +69,13 @@ TEST(SimSensor, DepthStepLosesItsEdgeAndBackgroundStaysValid) {
 
 TEST(SimSensor, GrazingSurfaceIsMissing) {
   const Camera cam = kinect();
-  // A plane seen at ~87 degrees: depth grows fast with the row.
+  // Strips of a surface seen at more than 85 degrees: 8 cm deeper per row, where a row spans
+  // at most 6 mm sideways.
   DepthImage clean(cam.width, cam.height);
   for (int y = 0; y < cam.height; ++y)
-    for (int x = 0; x < cam.width; ++x) clean.at(x, y) = float(1.0 + 0.0003 * y * 20 / 6);
+    for (int x = 0; x < cam.width; ++x) clean.at(x, y) = float(1.0 + 0.08 * (y % 30));
   sim::SensorOptions o;
-  o.discontinuity = 1.0;  // only the angle test
+  o.discontinuity = 10.0;  // only the angle test
   sim::Rng rng(3);
   const DepthImage noisy = sim::simulate_depth(clean, cam, o, rng);
   int valid = 0;

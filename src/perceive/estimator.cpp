@@ -26,6 +26,7 @@ void check_options(const EstimateOptions& o) {
   if (o.particles < 1 || o.particles > 1000000) bad("particles", "must be in [1, 1000000] (got " + std::to_string(o.particles) + ")");
   if (o.iterations < 1 || o.iterations > 1000000) bad("iterations", "must be in [1, 1000000] (got " + std::to_string(o.iterations) + ")");
   if (!(std::isfinite(o.lambda) && o.lambda > 0)) bad("lambda", "must be finite and > 0");
+  if (!(o.ess_fraction >= 0 && o.ess_fraction < 1)) bad("ess_fraction", "must be in [0, 1)");
   if (!(std::isfinite(o.truncation) && o.truncation > 0 && o.truncation < 10)) bad("truncation", "must be in (0, 10) metres");
   if (o.threads < 0 || o.threads > 256) bad("threads", "must be in [0, 256]");
   if (!std::isfinite(o.time_budget_s)) bad("time_budget_s", "must be finite");
@@ -101,6 +102,7 @@ EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, con
   FilterSettings fs;
   fs.particles = options.particles;
   fs.lambda = options.lambda;
+  fs.ess_fraction = options.ess_fraction;
   fs.likelihood.truncation = float(options.truncation);
   fs.roi_side = options.roi_side;
   fs.coarse_roi_side = options.coarse_roi_side;

@@ -201,11 +201,32 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     }
     if (getenv("PFDBG") && it % 10 == 0) { double mc = 0; for (double c : cost) mc += c; fprintf(stderr, "it %d best %f mean %f sig_t %f t %f %f %f\n", it, cost[jbest], mc / np, sig_t, cur[jbest].t.x(), cur[jbest].t.y(), cur[jbest].t.z()); }
     if (it + 1 == n_iter) break;
-    double wsum = 0;
-    for (size_t j = 0; j < np; ++j) {
-      logw[j] = std::exp(-s.lambda * (cost[j] - cost[jbest]));  // max log-weight subtracted: in (0, 1]
-      wsum += logw[j];
+    // Tempered weights: the largest lambda_t <= lambda whose effective sample size stays above
+    // ess_fraction * N (bisection), so that an early, wide spread of d cannot collapse the cloud
+    // onto a few particles while a converged cloud still gets the full selection pressure.
+    auto weights = [&](double lam) {
+      double sum = 0, sum2 = 0;
+      for (size_t j = 0; j < np; ++j) {
+        const double w = std::exp(-lam * (cost[j] - cost[jbest]));  // max log-weight subtracted: (0, 1]
+        logw[j] = w;
+        sum += w;
+        sum2 += w * w;
+      }
+      return sum * sum / sum2;
+    };
+    double lam = s.lambda;
+    const double ess_min = s.ess_fraction * double(np);
+    if (weights(lam) < ess_min) {
+      double lo = 0, hi = lam;
+      for (int b = 0; b < 24; ++b) {
+        const double mid = 0.5 * (lo + hi);
+        (weights(mid) < ess_min ? hi : lo) = mid;
+      }
+      lam = lo;
+      weights(lam);
     }
+    double wsum = 0;
+    for (size_t j = 0; j < np; ++j) wsum += logw[j];
     Rng rr(mix_seed(it_key, 0xFFFFFFFFull + np));
     const double stepw = wsum / double(np);
     double u = rr.uniform() * stepw, acc = logw[0];

@@ -6,8 +6,10 @@
 // rotation as a random axis-angle about the object's box centre; in 3-DoF mode x, y in the table
 // plane and yaw about the table normal), rendered in the detection's region of interest over the
 // background, and scored by the truncated depth distance d (likelihood.hpp); log-weights
-// -lambda * d are normalised stably (max subtracted) and systematic resampling picks the parents of
-// the next iteration. Coarse-to-fine: the first `coarse_fraction` of the iterations render the
+// -lambda_t * d are normalised stably (max subtracted) and systematic resampling picks the parents
+// of the next iteration. lambda_t is lambda tempered: the largest value <= lambda keeping the
+// effective sample size >= ess_fraction * N (a wide early spread of d would otherwise collapse the
+// cloud onto one wrong mode; a converged cloud gets the full lambda). Coarse-to-fine: the first `coarse_fraction` of the iterations render the
 // coarsest LOD into a ROI of at most coarse_roi_side pixels, the rest the finest LOD at roi_side.
 // The result is the lowest-d particle of the fine stage.
 //
@@ -36,7 +38,8 @@ struct ObjectModel;
 struct FilterSettings {
   int particles = 625;
   int iterations = 100;            // this object's share
-  double lambda = 10000;           // per metre of mean pixel distance
+  double lambda = 10000;           // per metre of mean pixel distance (the ceiling, see below)
+  double ess_fraction = 0.3;       // tempering: keep the effective sample size >= this * N
   LikelihoodParams likelihood;
   bool three_dof = false;          // upright on the table, yaw free (needs camera_from_table)
   Pose camera_from_table = Pose::Identity();

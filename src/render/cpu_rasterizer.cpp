@@ -204,6 +204,93 @@ void fill_triangle(int width, int row_begin, int row_end, float* depth, int32_t*
   raster_oriented(width, depth, labels, ou, ov, oiz, box, label);
 }
 
+// make_edge for four triangles at once (bit-identical: only exact operations).
+struct EdgeV {
+  __m256d du, dv, bu, bv, thr;
+};
+inline EdgeV make_edge_v(__m256d ui, __m256d vi, __m256d uj, __m256d vj) {
+  EdgeV e;
+  e.du = _mm256_sub_pd(uj, ui);
+  e.dv = _mm256_sub_pd(vj, vi);
+  const __m256d i_first = _mm256_or_pd(
+      _mm256_cmp_pd(ui, uj, _CMP_LT_OQ),
+      _mm256_and_pd(_mm256_cmp_pd(ui, uj, _CMP_EQ_OQ), _mm256_cmp_pd(vi, vj, _CMP_LT_OQ)));
+  e.bu = _mm256_blendv_pd(uj, ui, i_first);
+  e.bv = _mm256_blendv_pd(vj, vi, i_first);
+  const __m256d zero = _mm256_setzero_pd();
+  const __m256d top_left = _mm256_or_pd(
+      _mm256_cmp_pd(e.dv, zero, _CMP_LT_OQ),
+      _mm256_and_pd(_mm256_cmp_pd(e.dv, zero, _CMP_EQ_OQ), _mm256_cmp_pd(e.du, zero, _CMP_GT_OQ)));
+  e.thr = _mm256_andnot_pd(top_left, _mm256_set1_pd(DBL_MIN));
+  return e;
+}
+
+// Triangles whose box holds at most kSmallBox pixel centres (most of them at ROI resolutions) are
+// rasterised four at a time, one triangle per lane, visiting box pixel s = 0, 1, ... of every lane
+// together. The arithmetic per pixel is exactly raster_oriented's, so a triangle gives the same
+// bits whichever path draws it (the path depends on the band's clipping of its box).
+constexpr int kSmallBox = 8;
+
+struct Batch {
+  __m256d u0, u1, u2, v0, v1, v2, iz0, iz1, iz2;  // mesh order; oriented order is (0, 2, 1)
+  __m256d xlo, xhi, ylo, yhi;
+};
+
+__attribute__((noinline)) void raster_small(int width, float* depth, int32_t* labels, const Batch& b,
+                                            int lanes_mask, int32_t label) {
+  const EdgeV ea = make_edge_v(b.u2, b.v2, b.u1, b.v1);  // opposite A = vertex 0
+  const EdgeV eb = make_edge_v(b.u1, b.v1, b.u0, b.v0);  // opposite B = vertex 2
+  const EdgeV ec = make_edge_v(b.u0, b.v0, b.u2, b.v2);  // opposite C = vertex 1
+  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d w = _mm256_add_pd(_mm256_sub_pd(b.xhi, b.xlo), one);
+  const __m256d cnt = _mm256_mul_pd(w, _mm256_add_pd(_mm256_sub_pd(b.yhi, b.ylo), one));
+  const __m256d inv_w = _mm256_div_pd(one, w);
+  alignas(32) double cnts[4];
+  _mm256_store_pd(cnts, cnt);
+  int max_cnt = 0;
+  for (int k = 0; k < 4; ++k)
+    if (lanes_mask >> k & 1) max_cnt = std::max(max_cnt, int(cnts[k]));
+  const __m256d lane_sel = _mm256_castsi256_pd(_mm256_setr_epi64x(-int64_t(lanes_mask & 1), -int64_t(lanes_mask >> 1 & 1),
+                                                                  -int64_t(lanes_mask >> 2 & 1), -int64_t(lanes_mask >> 3 & 1)));
+  alignas(32) double zs[4], xs[4], ys[4];
+  for (int s = 0; s < max_cnt; ++s) {
+    const __m256d sv = _mm256_set1_pd(double(s));
+    // Box pixel s of each lane: row q = floor(s / w) (s + 0.5 keeps the quotient off integers).
+    const __m256d q = _mm256_floor_pd(_mm256_mul_pd(_mm256_add_pd(sv, _mm256_set1_pd(0.5)), inv_w));
+    const __m256d px = _mm256_add_pd(b.xlo, _mm256_sub_pd(sv, _mm256_mul_pd(q, w)));
+    const __m256d py = _mm256_add_pd(b.ylo, q);
+    const __m256d ra = _mm256_mul_pd(ea.du, _mm256_sub_pd(py, ea.bv));
+    const __m256d rb = _mm256_mul_pd(eb.du, _mm256_sub_pd(py, eb.bv));
+    const __m256d rc = _mm256_mul_pd(ec.du, _mm256_sub_pd(py, ec.bv));
+    const __m256d neg = _mm256_set1_pd(-0.0);
+    const __m256d wa = _mm256_fmadd_pd(_mm256_xor_pd(ea.dv, neg), _mm256_sub_pd(px, ea.bu), ra);
+    const __m256d wb = _mm256_fmadd_pd(_mm256_xor_pd(eb.dv, neg), _mm256_sub_pd(px, eb.bu), rb);
+    const __m256d wc = _mm256_fmadd_pd(_mm256_xor_pd(ec.dv, neg), _mm256_sub_pd(px, ec.bu), rc);
+    const __m256d in = _mm256_and_pd(
+        _mm256_and_pd(_mm256_cmp_pd(wa, ea.thr, _CMP_GE_OQ), _mm256_cmp_pd(wb, eb.thr, _CMP_GE_OQ)),
+        _mm256_and_pd(_mm256_cmp_pd(wc, ec.thr, _CMP_GE_OQ),
+                      _mm256_and_pd(lane_sel, _mm256_cmp_pd(sv, cnt, _CMP_LT_OQ))));
+    int bits = _mm256_movemask_pd(in);
+    if (bits == 0) continue;
+    const __m256d sum = _mm256_add_pd(_mm256_add_pd(wa, wb), wc);
+    const __m256d den = _mm256_fmadd_pd(wa, b.iz0, _mm256_fmadd_pd(wb, b.iz2, _mm256_mul_pd(wc, b.iz1)));
+    _mm256_store_pd(zs, _mm256_div_pd(sum, den));
+    _mm256_store_pd(xs, px);
+    _mm256_store_pd(ys, py);
+    while (bits) {
+      const int k = __builtin_ctz(unsigned(bits));
+      bits &= bits - 1;
+      const size_t i = size_t(ys[k]) * size_t(width) + size_t(xs[k]);
+      const float zf = float(zs[k]);
+      const float cur = depth[i];
+      if ((cur == 0.0f || zf < cur) && zf <= DepthRenderer::far_plane) {
+        depth[i] = zf;
+        if (labels) labels[i] = label;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void Rasterizer::project_vertices(const Target& t, const RenderItem& item) {
@@ -332,6 +419,19 @@ void Rasterizer::draw_triangles(const Target& t, const RenderItem& item) {
     int draw_bits = _mm256_movemask_pd(_mm256_and_pd(front, has_px)) & valid;
     int clipped = clip_bits & valid;
     if ((draw_bits | clipped) == 0) continue;
+    const __m256d one = _mm256_set1_pd(1.0);
+    const __m256d box_px = _mm256_mul_pd(_mm256_add_pd(_mm256_sub_pd(xhi, xlo), one),
+                                         _mm256_add_pd(_mm256_sub_pd(yhi, ylo), one));
+    const int small = draw_bits & _mm256_movemask_pd(_mm256_cmp_pd(box_px, _mm256_set1_pd(kSmallBox), _CMP_LE_OQ));
+    if (small) {
+      Batch bt;
+      bt.u0 = u0, bt.u1 = u1, bt.u2 = u2, bt.v0 = v0, bt.v1 = v1, bt.v2 = v2;
+      bt.iz0 = gather(iz, i0), bt.iz1 = gather(iz, i1), bt.iz2 = gather(iz, i2);
+      bt.xlo = xlo, bt.xhi = xhi, bt.ylo = ylo, bt.yhi = yhi;
+      raster_small(t.width, t.depth, t.labels, bt, small, item.label);
+      draw_bits &= ~small;
+      if ((draw_bits | clipped) == 0) continue;
+    }
     _mm_store_si128(reinterpret_cast<__m128i*>(idx[0]), i0);
     _mm_store_si128(reinterpret_cast<__m128i*>(idx[1]), i1);
     _mm_store_si128(reinterpret_cast<__m128i*>(idx[2]), i2);

@@ -49,6 +49,7 @@ std::vector<std::pair<int, int>> near_pairs(const Scene& scene, const std::vecto
     }
     if (p >= 0 && c >= 0 && p != c && !linked(ancestors, p, c) && !has_pair(p, c)) out.emplace_back(p, c);
   }
+  const size_t n_declared = out.size();
   if (!rule.enabled) return out;
   for (int a = 0; a < n; ++a)
     for (int b = a + 1; b < n; ++b) {
@@ -75,7 +76,6 @@ std::vector<std::pair<int, int>> near_pairs(const Scene& scene, const std::vecto
   // One parent per child (an item lies in one region at a time, see default_domain.hpp): declared
   // pairs win; otherwise a parent that carries another candidate (the plate under the bowl) yields
   // to it, and the nearest remaining centroid wins.
-  const size_t n_declared = std::min(out.size(), rule.declared.size());
   std::vector<std::pair<int, int>> kept(out.begin(), out.begin() + long(n_declared));
   for (size_t i = n_declared; i < out.size(); ++i) {
     const auto [p, c] = out[i];
