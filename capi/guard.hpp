@@ -77,3 +77,9 @@ void write_versioned(T* out, const T& value, const char* name, size_t min_size =
 }
 
 }  // namespace srp::capi
+
+namespace srp::capi {
+// Copies text (with its NUL) into a caller buffer: the (buf, capacity, &needed) convention.
+// SRP_E_BUFFER_TOO_SMALL when capacity is short; `what` names the result in the message.
+void copy_out_string(const std::string& text, char* buf, size_t capacity, size_t* needed, const char* what);
+}  // namespace srp::capi

@@ -14,3 +14,9 @@ struct srp_catalog {
   std::mutex osmesa_mutex;
   std::unique_ptr<srp::DepthRenderer> osmesa;
 };
+
+#include "core/scene.hpp"
+
+struct srp_scene {
+  srp::Scene scene;
+};

@@ -69,3 +69,42 @@ TEST(PerceiveEstimate, SingleObjectSixDofWithinMillimetres) {
 
 }  // namespace
 }  // namespace srp
+
+namespace srp {
+namespace {
+
+// Four objects on the table, some partly occluding each other.
+std::vector<SceneObject> clutter_layout() {
+  return {on_table(7, -0.12, 0.02, 20), on_table(6, 0.0, 0.08, 0), on_table(4, 0.11, -0.02, -40),
+          on_table(3, 0.02, -0.10, 0)};
+}
+
+TEST(PerceiveEstimate, FourObjectClutterMostlyWithinTwoCentimetres) {
+  const Camera cam = test_camera();
+  const Pose cft = camera_from_table_looking_down(0.9, 45);
+  const SyntheticFrame f = render_synthetic_frame(tableware(), clutter_layout(), cam, cft, 0.0015, 0.01, 11);
+  ASSERT_EQ(f.detections.size(), 4u);
+  EstimateOptions o = small_budget();
+  o.particles = 250;
+  o.iterations = 600;
+  const auto t0 = std::chrono::steady_clock::now();
+  const EstimateResult r = estimate_scene(f.depth, cam, tableware(), f.detections, 4, o);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(r.scene.objects.size(), 4u);
+  int good = 0;
+  for (const SceneObject& est : r.scene.objects) {
+    const SceneObject* truth = nullptr;
+    for (const auto& t : f.truth.objects)
+      if (t.object_id == est.object_id) truth = &t;
+    ASSERT_NE(truth, nullptr);
+    const PoseError e = pose_error(*tableware().find(est.object_id), est.camera_from_object, truth->camera_from_object);
+    std::printf("object %d: dt = %.2f mm, dr = %.2f deg, score %.3f\n", est.object_id, e.translation * 1000,
+                e.rotation / kDeg, est.score);
+    good += e.translation < 0.02 && e.rotation < 20 * kDeg;
+  }
+  std::printf("%d of 4 within 2 cm / 20 deg, %.2f s\n", good, secs);
+  EXPECT_GE(good, 3);
+}
+
+}  // namespace
+}  // namespace srp

@@ -271,6 +271,41 @@ SRP_API srp_status srp_render(const srp_catalog *catalog, const srp_intrinsics *
                               const srp_placement *placements, size_t count,
                               const srp_render_options *options, const srp_render_output *output);
 
+/* ---------------------------------------------------------------------------------------------
+ * Scenes: which catalog objects are where. Made by hand (srp_scene_create), read from scene JSON
+ * (README "Scene JSON"), or estimated by perception. A scene is used by one thread at a time;
+ * distinct scenes are independent.
+ * ------------------------------------------------------------------------------------------- */
+typedef struct srp_scene srp_scene;
+
+/* One object of a scene: catalog id, pose in the camera frame, score (1 for hand-made scenes). */
+typedef struct srp_object_pose {
+  int32_t object_id;
+  srp_pose camera_from_object;
+  double score;
+} srp_object_pose;
+
+/* Makes a scene of objects[0..count) (count may be 0). intrinsics may be NULL (size 0 = unknown);
+ * camera_from_table may be NULL (unknown: consumers then estimate the table). Poses are checked
+ * (finite, |q| > 1e-6) and renormalised; duplicate entries are allowed (two identical cups). */
+SRP_API srp_status srp_scene_create(const srp_intrinsics *intrinsics, const srp_pose *camera_from_table,
+                                    const srp_object_pose *objects, size_t count, srp_scene **out);
+/* Reads a scene JSON file. SRP_E_NOT_FOUND, SRP_E_IO, SRP_E_FORMAT (message: file and JSON path). */
+SRP_API srp_status srp_scene_load_json(const char *path, srp_scene **out);
+SRP_API void srp_scene_destroy(srp_scene *scene);
+
+SRP_API srp_status srp_scene_count(const srp_scene *scene, int32_t *out_count);
+SRP_API srp_status srp_scene_get(const srp_scene *scene, int32_t index, srp_object_pose *out);
+/* The table pose in the camera frame; SRP_E_NOT_FOUND when the scene has none. */
+SRP_API srp_status srp_scene_camera_from_table(const srp_scene *scene, srp_pose *out);
+/* The camera the scene was seen with (zeros when unknown). */
+SRP_API srp_status srp_scene_intrinsics(const srp_scene *scene, srp_intrinsics *out);
+/* Scene JSON (poses in the camera frame) into buf[0..capacity) including the terminating NUL;
+ * *needed (may be NULL) gets the size required. buf may be NULL when capacity is 0.
+ * SRP_E_BUFFER_TOO_SMALL when capacity < needed (buf is then left untouched). */
+SRP_API srp_status srp_scene_to_json(const srp_scene *scene, char *buf, size_t capacity, size_t *needed);
+SRP_API srp_status srp_scene_save_json(const srp_scene *scene, const char *path);
+
 #ifdef __cplusplus
 }
 #endif

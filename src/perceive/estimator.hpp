@@ -40,8 +40,8 @@ struct EstimateOptions {
   PoseMode mode = PoseMode::SixDof;
   int particles = 625;             // per object filter (the paper's)
   int iterations = 400;            // per hypothesis, split evenly over its objects (the paper's)
-  double lambda = 10000;           // w = exp(-lambda * d), d the mean truncated distance in metres
-  double ess_fraction = 0.3;       // tempering of lambda (particle_filter.hpp); 0 = plain lambda
+  double lambda = 30000;           // w = exp(-lambda * d), d the mean truncated distance in metres
+  double ess_fraction = 0.2;       // tempering of lambda (particle_filter.hpp); 0 = plain lambda
   double truncation = 0.02;        // tau, metres (likelihood.hpp)
   uint64_t seed = 1;
   int threads = 0;                 // 0 = all cores

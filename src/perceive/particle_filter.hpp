@@ -38,8 +38,8 @@ struct ObjectModel;
 struct FilterSettings {
   int particles = 625;
   int iterations = 100;            // this object's share
-  double lambda = 10000;           // per metre of mean pixel distance (the ceiling, see below)
-  double ess_fraction = 0.3;       // tempering: keep the effective sample size >= this * N
+  double lambda = 30000;           // per metre of mean pixel distance (the ceiling, see below)
+  double ess_fraction = 0.2;       // tempering: keep the effective sample size >= this * N
   LikelihoodParams likelihood;
   bool three_dof = false;          // upright on the table, yaw free (needs camera_from_table)
   Pose camera_from_table = Pose::Identity();

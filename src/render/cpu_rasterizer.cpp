@@ -314,25 +314,43 @@ void Rasterizer::project_vertices(const Target& t, const RenderItem& item) {
   float* ox = cx_.data();
   float* oy = cy_.data();
   float* oz = cz_.data();
-  double* ou = u_.data();
-  double* ov = v_.data();
-  double* oiz = iz_.data();
   for (size_t i = 0; i < n; ++i) {
     const float x = src[3 * i], y = src[3 * i + 1], z = src[3 * i + 2];
-    const float X = r00 * x + r01 * y + r02 * z + p0;
-    const float Y = r10 * x + r11 * y + r12 * z + p1;
-    const float Z = r20 * x + r21 * y + r22 * z + p2;
-    ox[i] = X;
-    oy[i] = Y;
-    oz[i] = Z;
-    // A vertex nearer than the near plane gets u = NaN: the batch culling then sends each of its
-    // triangles to the clipping path, which only uses its camera-frame coordinates.
-    const float zc = Z < near ? near : Z;
-    const float inv = 1.0f / zc;
-    const double u = snap(double(fx * X * inv)) + cxq;
-    ou[i] = Z < near ? std::numeric_limits<double>::quiet_NaN() : u;
-    ov[i] = snap(double(fy * Y * inv)) + cyq;
-    oiz[i] = 1.0 / double(zc);
+    ox[i] = r00 * x + r01 * y + r02 * z + p0;
+    oy[i] = r10 * x + r11 * y + r12 * z + p1;
+    oz[i] = r20 * x + r21 * y + r22 * z + p2;
+  }
+  // Projection, four vertices at a time; the tail goes through the same instructions via a padded
+  // copy so that a vertex's bits never depend on the mesh size. A vertex nearer than the near plane
+  // gets u = NaN: the batch culling then sends each of its triangles to the clipping path, which
+  // only uses camera-frame coordinates for it.
+  const __m128 nearv = _mm_set1_ps(near), fxv = _mm_set1_ps(fx), fyv = _mm_set1_ps(fy), onef = _mm_set1_ps(1.0f);
+  const __m256d grid = _mm256_set1_pd(kGrid), inv_grid = _mm256_set1_pd(kInvGrid);
+  const __m256d cxv = _mm256_set1_pd(cxq), cyv = _mm256_set1_pd(cyq), oned = _mm256_set1_pd(1.0);
+  const __m256d nan = _mm256_set1_pd(std::numeric_limits<double>::quiet_NaN());
+  const auto project4 = [&](const float* X4, const float* Y4, const float* Z4, double* u4, double* v4, double* iz4) {
+    const __m128 X = _mm_loadu_ps(X4), Y = _mm_loadu_ps(Y4), Z = _mm_loadu_ps(Z4);
+    const __m128 zc = _mm_max_ps(Z, nearv);  // a NaN Z gives near (finite, unused: clipped below)
+    const __m128 inv = _mm_div_ps(onef, zc);
+    const __m256d a = _mm256_cvtps_pd(_mm_mul_ps(_mm_mul_ps(fxv, X), inv));
+    const __m256d b = _mm256_cvtps_pd(_mm_mul_ps(_mm_mul_ps(fyv, Y), inv));
+    const int rnd = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+    const __m256d u = _mm256_add_pd(_mm256_mul_pd(_mm256_round_pd(_mm256_mul_pd(a, grid), rnd), inv_grid), cxv);
+    const __m256d v = _mm256_add_pd(_mm256_mul_pd(_mm256_round_pd(_mm256_mul_pd(b, grid), rnd), inv_grid), cyv);
+    // Z < near or NaN: clipped.
+    const __m256d clip = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm_castps_si128(_mm_cmpnge_ps(Z, nearv))));
+    _mm256_storeu_pd(u4, _mm256_blendv_pd(u, nan, clip));
+    _mm256_storeu_pd(v4, v);
+    _mm256_storeu_pd(iz4, _mm256_div_pd(oned, _mm256_cvtps_pd(zc)));
+  };
+  size_t i = 0;
+  for (; i + 4 <= n; i += 4) project4(ox + i, oy + i, oz + i, u_.data() + i, v_.data() + i, iz_.data() + i);
+  if (i < n) {
+    float X4[4] = {0, 0, 0, 0}, Y4[4] = {0, 0, 0, 0}, Z4[4] = {1, 1, 1, 1};
+    double u4[4], v4[4], iz4[4];
+    for (size_t k = i; k < n; ++k) X4[k - i] = ox[k], Y4[k - i] = oy[k], Z4[k - i] = oz[k];
+    project4(X4, Y4, Z4, u4, v4, iz4);
+    for (size_t k = i; k < n; ++k) u_[k] = u4[k - i], v_[k] = v4[k - i], iz_[k] = iz4[k - i];
   }
 }
 
