@@ -20,3 +20,32 @@ struct srp_catalog {
 struct srp_scene {
   srp::Scene scene;
 };
+
+#include "scene/rearrange.hpp"
+#include "task/strips.hpp"
+
+#include <srp/srp.h>
+
+#include <string>
+#include <vector>
+
+struct srp_scene_graph {
+  srp::scene::SceneGraph graph;  // immutable after build
+};
+
+struct srp_domain {
+  srp::task::Domain domain;  // immutable after load
+  std::string pddl;          // the text srp_domain_to_pddl returns
+};
+
+// One plan action as the C ABI reports it; strings are owned here (srp_plan_action points into them).
+struct srp_task_plan_step {
+  std::string text;
+  srp_plan_action action{};  // name / text / establishes point into `plan.steps` and `text`
+};
+
+struct srp_task_plan {
+  srp::scene::RearrangePlan plan;  // immutable after srp_plan
+  std::string domain_pddl;         // the domain it was planned in, as PDDL (for write_pddl)
+  std::vector<srp_task_plan_step> steps;
+};

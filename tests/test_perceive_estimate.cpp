@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace srp {
 namespace {
@@ -85,8 +86,10 @@ TEST(PerceiveEstimate, FourObjectClutterMostlyWithinTwoCentimetres) {
   const SyntheticFrame f = render_synthetic_frame(tableware(), clutter_layout(), cam, cft, 0.0015, 0.01, 11);
   ASSERT_EQ(f.detections.size(), 4u);
   EstimateOptions o = small_budget();
-  o.particles = 250;
-  o.iterations = 600;
+  o.particles = getenv("TP") ? atoi(getenv("TP")) : 250;
+  o.iterations = getenv("TI") ? atoi(getenv("TI")) : 600;
+  if (getenv("TL")) o.lambda = atof(getenv("TL"));
+  if (getenv("TE")) o.ess_fraction = atof(getenv("TE"));
   const auto t0 = std::chrono::steady_clock::now();
   const EstimateResult r = estimate_scene(f.depth, cam, tableware(), f.detections, 4, o);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -306,6 +306,191 @@ SRP_API srp_status srp_scene_intrinsics(const srp_scene *scene, srp_intrinsics *
 SRP_API srp_status srp_scene_to_json(const srp_scene *scene, char *buf, size_t capacity, size_t *needed);
 SRP_API srp_status srp_scene_save_json(const srp_scene *scene, const char *path);
 
+/* ---------------------------------------------------------------------------------------------
+ * Scene graphs (the paper's "Scene Graph Structure"): the table as root, one node per scene object,
+ * one virtual node per "near" pair; edges on(a, b), in(a, b), has(parent, v), in(v, child).
+ * Support comes from the gravity axis and the table plane (camera_from_table, or estimated from the
+ * objects when the scene has none), mesh footprints and FCL contact distances. Near rule: a parent's
+ * catalog proximity region decides when it has one (use_regions), else centroid distance on the
+ * table < near_factor * (r1 + r2) (footprint radii); declared pairs are always near. A graph is
+ * immutable after build: it may be read from many threads at once.
+ * ------------------------------------------------------------------------------------------- */
+typedef struct srp_scene_graph srp_scene_graph;
+
+typedef int32_t srp_node_kind;
+#define SRP_NODE_TABLE 0   /* node 0, the root */
+#define SRP_NODE_OBJECT 1  /* a scene object */
+#define SRP_NODE_VIRTUAL 2 /* a proximity region attached to a parent object */
+
+typedef int32_t srp_relation;
+#define SRP_REL_NONE 0      /* plans: an action of a user domain the library cannot classify */
+#define SRP_REL_ON 1        /* on(from, to): to is convex (plate, box) or the table */
+#define SRP_REL_IN 2        /* in(from, to): to is concave (tray, bowl) */
+#define SRP_REL_HAS 3       /* has(parent object, virtual region) */
+#define SRP_REL_IN_REGION 4 /* in(virtual region, child object): the child lies near the parent */
+#define SRP_REL_NEAR 5      /* plans: the object now lies in a region of near_parent */
+#define SRP_REL_HOLDING 6   /* plans: a pick; the gripper holds the object */
+
+typedef struct srp_scene_graph_options {
+  uint32_t struct_size;
+  double contact_tolerance;  /* metres between child and supporter meshes still "touching"; 0.01 */
+  double table_tolerance;    /* metres above the table plane still "resting on it"; 0.003 */
+  double axis_tolerance;     /* radians between an object axis and gravity still "aligned"; 10 deg */
+  double footprint_band;     /* metres: vertices this close to the bottom/top form the footprints; 0.01 */
+  int32_t lod;               /* catalog mesh level for footprints and contacts; 1 */
+  int32_t near_enabled;      /* 0 or 1: apply the geometric near rule; 1 */
+  int32_t near_use_regions;  /* 0 or 1: a parent's catalog proximity region decides; 1 */
+  double near_factor;        /* distance rule factor f in d < f (r1 + r2); 1.2 */
+  /* Pairs that are always near: near_pairs[2k] = parent object id, near_pairs[2k + 1] = child id.
+   * May be NULL when num_near_pairs is 0. Borrowed for the call. */
+  const int32_t *near_pairs;
+  int32_t num_near_pairs;
+} srp_scene_graph_options;
+
+SRP_API void srp_scene_graph_options_init(srp_scene_graph_options *options);
+
+/* Builds the scene graph of `scene`. options may be NULL. Returns SRP_E_INVALID_ARG (NULL, bad
+ * options, duplicate object ids, a non-finite pose), SRP_E_NOT_FOUND (an object id not in the
+ * catalog). */
+SRP_API srp_status srp_scene_graph_build(const srp_catalog *catalog, const srp_scene *scene,
+                                         const srp_scene_graph_options *options, srp_scene_graph **out);
+SRP_API void srp_scene_graph_destroy(srp_scene_graph *graph);
+
+/* One node. Set struct_size = sizeof(srp_graph_node) before the call. name stays valid until the
+ * graph is destroyed. */
+typedef struct srp_graph_node {
+  uint32_t struct_size;
+  srp_node_kind kind;
+  int32_t scene_index;   /* objects: index in the scene; -1 otherwise */
+  int32_t object_id;     /* objects: catalog id; virtual nodes: the parent's id; 0 for the table */
+  const char *name;      /* catalog name, "table", or "v_<parent>_<child>" */
+  int32_t parent, child; /* virtual nodes: node indices of the parent and the child; -1 otherwise */
+  int32_t clear;         /* objects: 1 when nothing is on or in it */
+  int32_t supported;     /* objects: 0 when nothing supports it (planning treats it as on the table) */
+  double centroid[3];    /* objects: centre of the transformed mesh's box, table frame, metres */
+} srp_graph_node;
+
+/* One edge: relation(from, to), node indices. */
+typedef struct srp_graph_edge {
+  srp_relation relation; /* SRP_REL_ON, SRP_REL_IN, SRP_REL_HAS or SRP_REL_IN_REGION */
+  int32_t from, to;
+  double contact_distance; /* on/in above an object: FCL distance, metres; 0 otherwise */
+} srp_graph_edge;
+
+SRP_API srp_status srp_scene_graph_node_count(const srp_scene_graph *graph, int32_t *out_count);
+/* index in [0, node count); node 0 is the table. */
+SRP_API srp_status srp_scene_graph_node(const srp_scene_graph *graph, int32_t index, srp_graph_node *out);
+SRP_API srp_status srp_scene_graph_edge_count(const srp_scene_graph *graph, int32_t *out_count);
+SRP_API srp_status srp_scene_graph_edge(const srp_scene_graph *graph, int32_t index, srp_graph_edge *out);
+/* The graph as JSON (nodes, edges, relation strings such as "on(mug,plate)", notes) or Graphviz DOT
+ * (render with `dot -Tsvg`), with the (buf, capacity, needed) convention of srp_scene_to_json. */
+SRP_API srp_status srp_scene_graph_to_json(const srp_scene_graph *graph, char *buf, size_t capacity,
+                                           size_t *needed);
+SRP_API srp_status srp_scene_graph_to_dot(const srp_scene_graph *graph, char *buf, size_t capacity,
+                                          size_t *needed);
+
+/* ---------------------------------------------------------------------------------------------
+ * PDDL domains (STRIPS + typing). The built-in pick-and-place domain is over ontable, on, in,
+ * clear, holding, handempty, has (srp_domain_to_pddl of srp_domain_default shows it). A domain is
+ * immutable: it may be used from many threads at once.
+ * ------------------------------------------------------------------------------------------- */
+typedef struct srp_domain srp_domain;
+
+/* Reads a user domain. Returns SRP_E_INVALID_ARG, SRP_E_NOT_FOUND, SRP_E_IO, SRP_E_FORMAT (syntax
+ * errors, ADL, unknown predicates; the message is "path:line:column: what"). */
+SRP_API srp_status srp_domain_load(const char *path, srp_domain **out);
+/* The built-in domain. */
+SRP_API srp_status srp_domain_default(srp_domain **out);
+SRP_API void srp_domain_destroy(srp_domain *domain);
+/* The domain as PDDL text (buf, capacity, needed convention). */
+SRP_API srp_status srp_domain_to_pddl(const srp_domain *domain, char *buf, size_t capacity, size_t *needed);
+
+/* ---------------------------------------------------------------------------------------------
+ * Task planning (srp_plan): initial and goal scenes -> scene graphs -> PDDL problem -> search ->
+ * grounded pick/place actions. Goal semantics (the paper): every goal object keeps its support
+ * relation (on, in, on the table) and every goal near pair must hold; exact poses need not; objects
+ * absent from the goal are free to stay or move. A plan is immutable: it may be read from many
+ * threads at once.
+ * ------------------------------------------------------------------------------------------- */
+typedef struct srp_task_plan srp_task_plan;
+
+typedef int32_t srp_planner;
+#define SRP_PLANNER_BFS 0   /* breadth-first (the paper's): shortest plans, slow beyond ~8 objects */
+#define SRP_PLANNER_ASTAR 1 /* A* with h_FF: short plans, fast */
+#define SRP_PLANNER_GBFS 2  /* greedy best-first with h_FF: fastest, longer plans */
+
+typedef struct srp_plan_options {
+  uint32_t struct_size;
+  srp_planner planner;    /* default SRP_PLANNER_ASTAR */
+  int64_t max_nodes;      /* states stored before giving up; 0 = no limit; 500000 */
+  double time_limit_s;    /* seconds; <= 0 = no limit; 30 */
+  int32_t table_goals;    /* 0 or 1: a goal object on the table must end on the table; 1 */
+  /* Scene graph options for both scenes (its near_pairs too); NULL = defaults. Borrowed. */
+  const srp_scene_graph_options *graph;
+  /* The user's declaration of what is near in the goal: goal_near_pairs[2k] = parent object id,
+   * [2k + 1] = child id, applied to the goal scene only and winning over a geometric near parent
+   * (a child lies near one parent). Both objects must be in the goal scene, neither on or in the
+   * other. May be NULL when num_goal_near_pairs is 0. */
+  const int32_t *goal_near_pairs;
+  int32_t num_goal_near_pairs;
+} srp_plan_options;
+
+SRP_API void srp_plan_options_init(srp_plan_options *options);
+
+/* Plans the rearrangement from `initial` to the relations of `goal`. domain NULL = the built-in
+ * domain (a user domain must use its predicates and action names). options may be NULL.
+ * Returns SRP_E_INVALID_ARG (NULL, bad options, unknown planner, invalid scenes),
+ * SRP_E_NOT_FOUND (an object id not in the catalog), SRP_E_NO_SOLUTION with the reason (a goal
+ * object not in the initial scene, a cyclic stack, a supporter of the wrong kind, no plan exists,
+ * max_nodes reached), SRP_E_TIMEOUT (time_limit_s ran out), SRP_E_FORMAT (a user domain lacking
+ * the predicates the problem uses). An already satisfied goal gives a plan of 0 actions. */
+SRP_API srp_status srp_plan(const srp_catalog *catalog, const srp_scene *initial, const srp_scene *goal,
+                            const srp_domain *domain, const srp_plan_options *options, srp_task_plan **out);
+SRP_API void srp_task_plan_destroy(srp_task_plan *plan);
+
+/* One grounded action. Set struct_size = sizeof(srp_plan_action) before the call. Strings stay
+ * valid until the plan is destroyed. Object indices are into the initial scene. */
+typedef struct srp_plan_action {
+  uint32_t struct_size;
+  const char *name;         /* schema name, e.g. "place-on" */
+  const char *text;         /* grounded, e.g. "(place-on mug plate)" */
+  int32_t num_args;         /* see srp_task_plan_action_arg */
+  srp_relation relation;    /* what it makes true of the object: SRP_REL_ON, SRP_REL_IN, SRP_REL_HOLDING,
+                               or SRP_REL_NONE (unclassified user action) */
+  int32_t object_id;        /* the object moved (catalog id); -1 if none */
+  int32_t object_index;     /* -1 if none */
+  int32_t target_is_table;  /* 1: SRP_REL_ON the table (target_id / target_index are -1) */
+  int32_t target_id;        /* supporter or container for SRP_REL_ON / SRP_REL_IN; -1 otherwise */
+  int32_t target_index;
+  int32_t near_parent_id;   /* the object now lies near this parent (SRP_REL_NEAR); -1 if not */
+  int32_t near_parent_index;
+  int32_t establishes_goal; /* 1 if the action adds one of the goal's atoms */
+  const char *establishes;  /* the goal atoms it adds, else its first add effect: "(on mug plate)" */
+} srp_plan_action;
+
+SRP_API srp_status srp_task_plan_action_count(const srp_task_plan *plan, int32_t *out_count);
+SRP_API srp_status srp_task_plan_action(const srp_task_plan *plan, int32_t index, srp_plan_action *out);
+/* Argument arg_index of action `index`: its PDDL object name (valid until the plan is destroyed)
+ * and catalog id (-1 for regions and counter levels). Either output may be NULL. */
+SRP_API srp_status srp_task_plan_action_arg(const srp_task_plan *plan, int32_t index, int32_t arg_index,
+                                            const char **out_name, int32_t *out_object_id);
+
+/* Search statistics. Set struct_size = sizeof(srp_plan_stats) before the call. */
+typedef struct srp_plan_stats {
+  uint32_t struct_size;
+  int64_t expanded, generated;          /* states */
+  double seconds;                       /* search time */
+  int64_t ground_actions, ground_facts; /* size of the grounded task */
+} srp_plan_stats;
+
+SRP_API srp_status srp_task_plan_stats(const srp_task_plan *plan, srp_plan_stats *out);
+/* The PDDL problem that was solved (buf, capacity, needed convention); with the domain's PDDL
+ * (srp_domain_to_pddl) it is readable by pyperplan and Fast Downward. */
+SRP_API srp_status srp_task_plan_problem_pddl(const srp_task_plan *plan, char *buf, size_t capacity,
+                                              size_t *needed);
+/* Writes domain.pddl and problem.pddl into `directory` (created if missing). SRP_E_IO. */
+SRP_API srp_status srp_task_plan_write_pddl(const srp_task_plan *plan, const char *directory);
+
 #ifdef __cplusplus
 }
 #endif

@@ -9,5 +9,7 @@ int cmd_render(int argc, char** argv);
 int cmd_demo(int argc, char** argv);
 int cmd_gen(int argc, char** argv);
 int cmd_eval(int argc, char** argv);
+int cmd_graph(int argc, char** argv);
+int cmd_plan(int argc, char** argv);
 
 }  // namespace srp::cli

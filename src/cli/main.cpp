@@ -25,6 +25,13 @@ const char* kUsage =
     "                                        clutter-6dof or tray (physically settled, Kinect noise)\n"
     "  eval DATASET RESULTS.csv [--json]    pose errors of a BOP results CSV: the (dt, dtheta) grid,\n"
     "                                        BOP AR (VSD, MSSD, MSPD) and run time\n"
+    "  graph SCENE.json [--catalog PATH|tableware] [--dot OUT.dot] [--json OUT.json] [--svg OUT.svg]\n"
+    "        [--no-near] [--near-factor F]   the scene graph: relations printed, JSON, DOT, SVG\n"
+    "                                        (SVG through Graphviz's dot when it is on PATH)\n"
+    "  plan --init A.json --goal B.json [--catalog PATH|tableware] [--pddl DIR]\n"
+    "       [--planner bfs|astar|gbfs] [--domain D.pddl] [--max-nodes N] [--time-limit S]\n"
+    "                                        the pick/place plan that makes B's relations true, each\n"
+    "                                        step with the relation it establishes; DIR gets the PDDL\n"
     "  version                               print the library version\n";
 
 }  // namespace
@@ -46,6 +53,8 @@ int main(int argc, char** argv) {
     if (!std::strcmp(cmd, "render")) return srp::cli::cmd_render(argc, argv);
     if (!std::strcmp(cmd, "gen")) return srp::cli::cmd_gen(argc, argv);
     if (!std::strcmp(cmd, "eval")) return srp::cli::cmd_eval(argc, argv);
+    if (!std::strcmp(cmd, "graph")) return srp::cli::cmd_graph(argc, argv);
+    if (!std::strcmp(cmd, "plan")) return srp::cli::cmd_plan(argc, argv);
     std::fprintf(stderr, "srp: unknown command '%s'\n\n%s", cmd, kUsage);
     return 2;
   } catch (const srp::Error& e) {

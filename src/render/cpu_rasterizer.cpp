@@ -15,8 +15,12 @@
 //    error at float rounding of the result even for slivers (DEPENDENCIES.md: absolute-coordinate
 //    plane equations gave millimetre noise, integer snapping 7 mm).
 // Speed: per-triangle setup dominates (most triangles cover 1-6 px), so vertices are transformed and
-// projected once per item into scratch and the triangle loop rejects back faces and empty boxes
-// before any setup.
+// projected once per item into scratch (AVX2), the triangle loop rejects back faces and empty boxes
+// four at a time (AVX2 doubles, branch-free), triangles with boxes of <= 8 pixels are rasterised
+// four at a time, one per lane, and only larger ones get the per-row loop (4 pixels per step, with
+// the row narrowed to the edge crossings for wide boxes). Measured at 160x120 on the 5 000-triangle
+// sphere of bench_render: scalar setup 69 us, + batch culling ~65, + small-box lanes ~58, + SIMD
+// projection ~50 us (thread CPU time on a heavily loaded 2-core machine; expect less when quiet).
 #include "render/cpu_rasterizer.hpp"
 
 #include "core/error.hpp"

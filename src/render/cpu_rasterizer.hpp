@@ -15,7 +15,10 @@ class ThreadPool;
 class Rasterizer {
  public:
   // Draws items into depth/labels (see renderer.hpp for the contract) restricted to rows
-  // [row_begin, row_end) of the camera's image.
+  // [row_begin, row_end) of the camera's image. labels may be null (depth only). Meshes must be
+  // valid (validate_mesh: indices in range); an item with a null mesh, a null depth buffer, bad
+  // intrinsics or rows outside the image throw SRP_E_INVALID_ARG. The result does not depend on the
+  // row split, and an ROI camera at scale 1 (Camera::crop) reproduces the full render's bytes.
   void rasterize(const Camera& camera, const RenderItem* items, size_t count, float* depth,
                  int32_t* labels, int row_begin, int row_end);
   void rasterize(const Camera& camera, const RenderItem* items, size_t count, float* depth,

@@ -161,16 +161,19 @@ SettleResult settle(const std::vector<PhysicsBody>& bodies, const PhysicsOptions
   for (size_t i = 0; i < bodies.size(); ++i) {
     const PhysicsBody& b = bodies[i];
     if (!b.model) fail(SRP_E_INVALID_ARG, "settle: bodies[" + std::to_string(i) + "] has no model");
-    const Mesh& mesh = b.model->mesh;
+    // Collision shapes from the first simplified level (<= ~1000 triangles): contact queries
+    // against a 4000-triangle bowl cost seconds per settle. The FCL check on the full meshes
+    // (contact_check.hpp) rejects any scene where the simplification let them interpenetrate.
+    const Mesh& mesh = b.model->mesh_at_lod(1);
     if (!b.dynamic && b.model->support == Support::In) {
       rigid[i] = w->add_body(w->mesh_shape(mesh, options.margin), 0, to_bt(b.table_from_object),
                              int(i), options.friction);
       continue;
     }
-    com[i] = mesh_centroid(mesh);
+    com[i] = mesh_centroid(b.model->mesh);
     btCollisionShape* shape = w->hull_shape(mesh, com[i], options.margin);
     // Hollow or open meshes have little or no volume: fall back to the box volume.
-    const double volume = std::max(mesh_volume(mesh), 0.3 * b.model->bbox.volume());
+    const double volume = std::max(mesh_volume(b.model->mesh), 0.3 * b.model->bbox.volume());
     const double mass = b.dynamic ? std::max(0.02, options.density * volume) : 0.0;
     const Pose body_pose = b.table_from_object * Eigen::Translation3d(com[i]);
     rigid[i] = w->add_body(shape, mass, to_bt(body_pose), int(i), options.friction);

@@ -23,7 +23,7 @@ namespace srp::sim {
 
 struct PhysicsOptions {
   double time_step = 1.0 / 240.0;  // seconds per step (no sub-stepping)
-  int max_steps = 2400;            // 10 s of simulated time at most
+  int max_steps = 1440;            // 6 s of simulated time at most
   int rest_steps = 48;             // consecutive quiet steps that count as "at rest"
   double rest_linear = 0.002;      // m/s
   double rest_angular = 0.02;      // rad/s
