@@ -80,7 +80,8 @@ std::vector<SceneObject> clutter_layout() {
           on_table(3, 0.02, -0.10, 0)};
 }
 
-TEST(PerceiveEstimate, FourObjectClutterMostlyWithinTwoCentimetres) {
+// 3-DoF (upright on the table, the household setting): the table plane is fitted from the depth.
+TEST(PerceiveEstimate, FourObjectClutterThreeDofMostlyWithinTwoCentimetres) {
   const Camera cam = test_camera();
   const Pose cft = camera_from_table_looking_down(0.9, 45);
   const SyntheticFrame f = render_synthetic_frame(tableware(), clutter_layout(), cam, cft, 0.0015, 0.01, 11);
@@ -90,6 +91,7 @@ TEST(PerceiveEstimate, FourObjectClutterMostlyWithinTwoCentimetres) {
   o.iterations = getenv("TI") ? atoi(getenv("TI")) : 600;
   if (getenv("TL")) o.lambda = atof(getenv("TL"));
   if (getenv("TE")) o.ess_fraction = atof(getenv("TE"));
+  o.mode = getenv("T6") ? PoseMode::SixDof : PoseMode::ThreeDof;
   const auto t0 = std::chrono::steady_clock::now();
   const EstimateResult r = estimate_scene(f.depth, cam, tableware(), f.detections, 4, o);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -107,6 +109,125 @@ TEST(PerceiveEstimate, FourObjectClutterMostlyWithinTwoCentimetres) {
   }
   std::printf("%d of 4 within 2 cm / 20 deg, %.2f s\n", good, secs);
   EXPECT_GE(good, 3);
+}
+
+}  // namespace
+}  // namespace srp
+
+namespace srp {
+namespace {
+
+TEST(PerceiveEstimate, WrongLabelCandidateLosesTheRanking) {
+  // One object (the box), two candidates on the same box: the right label and a wrong one (the can)
+  // with a HIGHER detection confidence. N_c = 1 gives two hypotheses; the right one must win.
+  const Camera cam = test_camera();
+  const Pose cft = camera_from_table_looking_down(0.8, 50);
+  const SyntheticFrame f = render_synthetic_frame(tableware(), {on_table(7, 0.0, 0.0, 25)}, cam, cft, 0.001, 0.0, 5);
+  ASSERT_EQ(f.detections.size(), 1u);
+  std::vector<Detection> dets = f.detections;
+  Detection wrong = dets[0];
+  wrong.scores.clear();
+  wrong.scores[6] = 0.95;
+  dets.insert(dets.begin(), wrong);
+  const EstimateResult r = estimate_scene(f.depth, cam, tableware(), dets, 1, small_budget());
+  ASSERT_EQ(r.hypotheses.size(), 2u);
+  ASSERT_EQ(r.scene.objects.size(), 1u);
+  EXPECT_EQ(r.scene.objects[0].object_id, 7);
+  const double right = r.hypotheses[size_t(r.best_hypothesis)].cost;
+  const double other = r.hypotheses[size_t(1 - r.best_hypothesis)].cost;
+  std::printf("right label d = %.5f m, wrong label d = %.5f m\n", right, other);
+  EXPECT_LT(right, other * 0.8);
+}
+
+TEST(PerceiveEstimate, SameResultWithOneAndTwoThreadsAndSharedPrefixes) {
+  const Camera cam = test_camera();
+  const Pose cft = camera_from_table_looking_down(0.9, 45);
+  const SyntheticFrame f = render_synthetic_frame(tableware(), clutter_layout(), cam, cft, 0.0015, 0.01, 11);
+  EstimateOptions o = small_budget();
+  o.particles = 64;
+  o.iterations = 40;
+  o.threads = 1;
+  const EstimateResult a = estimate_scene(f.depth, cam, tableware(), f.detections, 2, o);
+  o.threads = 2;
+  const EstimateResult b = estimate_scene(f.depth, cam, tableware(), f.detections, 2, o);
+  ASSERT_EQ(a.hypotheses.size(), 6u);  // C(4, 2)
+  ASSERT_EQ(b.hypotheses.size(), 6u);
+  // Sharing: 6 hypotheses x 2 objects = 12 filters unshared; the first objects share by candidate.
+  EXPECT_EQ(a.filters_needed_unshared, 12);
+  EXPECT_LT(a.filters_run, 12);
+  EXPECT_EQ(a.best_hypothesis, b.best_hypothesis);
+  for (size_t h = 0; h < a.hypotheses.size(); ++h) {
+    EXPECT_EQ(a.hypotheses[h].cost, b.hypotheses[h].cost);  // bit-identical
+    for (size_t k = 0; k < a.hypotheses[h].objects.size(); ++k)
+      EXPECT_TRUE(a.hypotheses[h].objects[k].camera_from_object.matrix() ==
+                  b.hypotheses[h].objects[k].camera_from_object.matrix());
+  }
+}
+
+TEST(PerceiveEstimate, CancelAndTimeBudget) {
+  const Camera cam = test_camera();
+  const Pose cft = camera_from_table_looking_down(0.9, 45);
+  const SyntheticFrame f = render_synthetic_frame(tableware(), clutter_layout(), cam, cft, 0.0015, 0.01, 11);
+  EstimateOptions o = small_budget();
+  int calls = 0;
+  o.progress = [&](double fraction) {
+    EXPECT_GE(fraction, 0.0);
+    EXPECT_LE(fraction, 1.0);
+    return ++calls < 5;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  srp_status code = SRP_OK;
+  try {
+    estimate_scene(f.depth, cam, tableware(), f.detections, 4, o);
+  } catch (const Error& e) {
+    code = e.code();
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(code, SRP_E_CANCELLED);
+  EXPECT_EQ(calls, 5);   // stopped at the call that said no
+  EXPECT_LT(secs, 2.0);  // a handful of iterations, not the whole budget
+  // A budget too small for even one hypothesis: SRP_E_TIMEOUT, also with timeout_returns_best.
+  EstimateOptions t = small_budget();
+  t.time_budget_s = 1e-4;
+  t.timeout_returns_best = true;
+  code = SRP_OK;
+  try {
+    estimate_scene(f.depth, cam, tableware(), f.detections, 4, t);
+  } catch (const Error& e) {
+    code = e.code();
+  }
+  EXPECT_EQ(code, SRP_E_TIMEOUT);
+}
+
+TEST(PerceiveEstimate, BadInputsNameTheField) {
+  const Camera cam = test_camera();
+  const Pose cft = camera_from_table_looking_down(0.8, 50);
+  const SyntheticFrame f = render_synthetic_frame(tableware(), {on_table(7, 0.0, 0.0, 25)}, cam, cft, 0.001, 0.0, 5);
+  auto code_of = [&](const DepthImage& d, const std::vector<Detection>& dets, int n, const EstimateOptions& o,
+                     std::string* msg = nullptr) {
+    try {
+      estimate_scene(d, cam, tableware(), dets, n, o);
+    } catch (const Error& e) {
+      if (msg) *msg = e.what();
+      return e.code();
+    }
+    return SRP_OK;
+  };
+  std::string msg;
+  EXPECT_EQ(code_of(DepthImage(640, 480, 0.f), f.detections, 1, small_budget(), &msg), SRP_E_INVALID_ARG);
+  EXPECT_NE(msg.find("depth"), std::string::npos);
+  EXPECT_EQ(code_of(DepthImage(320, 240, 1.f), f.detections, 1, small_budget()), SRP_E_INVALID_ARG);
+  EXPECT_EQ(code_of(f.depth, f.detections, 0, small_budget(), &msg), SRP_E_INVALID_ARG);
+  EXPECT_NE(msg.find("n_objects"), std::string::npos);
+  EXPECT_EQ(code_of(f.depth, f.detections, 100000, small_budget()), SRP_E_INVALID_ARG);
+  EXPECT_EQ(code_of(f.depth, {}, 1, small_budget()), SRP_E_INVALID_ARG);
+  EstimateOptions bad = small_budget();
+  bad.particles = 0;
+  EXPECT_EQ(code_of(f.depth, f.detections, 1, bad, &msg), SRP_E_INVALID_ARG);
+  EXPECT_NE(msg.find("options.particles"), std::string::npos);
+  std::vector<Detection> unknown = f.detections;
+  unknown[0].scores[42] = 0.3;
+  EXPECT_EQ(code_of(f.depth, unknown, 1, small_budget()), SRP_E_NOT_FOUND);
 }
 
 }  // namespace

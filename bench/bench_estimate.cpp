@@ -1,0 +1,192 @@
+// DIGEST estimation benchmark: seconds per scene and accuracy (Δt ≤ 2 cm, Δθ ≤ 20°, symmetry-aware)
+// on synthetic 4-object tabletop scenes and, when ../shared/data/ycbv-dev exists, on real YCB-Video
+// frames with ground-truth visible boxes as detections; the default configuration against the
+// paper's budget (625 particles x 400 iterations at full ROI resolution and finest LOD throughout).
+// Prints one JSON document.
+//   bench_estimate [--scenes N] [--ycbv-frames N] [--paper-scenes N] [--threads T]
+#include "core/error.hpp"
+#include "io/bop.hpp"
+#include "io/image_io.hpp"
+#include "model/catalog.hpp"
+#include "model/tableware.hpp"
+#include "perceive/estimator.hpp"
+#include "perceive/random.hpp"
+#include "perceive/synthetic_scene.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <numeric>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+using namespace srp;
+using nlohmann::json;
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979 / 180.0;
+
+struct Tally {
+  std::vector<double> seconds;
+  int good = 0, total = 0;
+  std::vector<double> dt_mm, dr_deg;
+  json summary(const std::string& name) const {
+    std::vector<double> s = seconds;
+    std::sort(s.begin(), s.end());
+    std::vector<double> t = dt_mm, r = dr_deg;
+    std::sort(t.begin(), t.end());
+    std::sort(r.begin(), r.end());
+    auto med = [](const std::vector<double>& v) { return v.empty() ? 0.0 : v[v.size() / 2]; };
+    return {{"config", name}, {"scenes", s.size()}, {"median_seconds", med(s)},
+            {"mean_seconds", s.empty() ? 0.0 : std::accumulate(s.begin(), s.end(), 0.0) / double(s.size())},
+            {"instances", total}, {"within_2cm_20deg", total ? double(good) / total : 0.0},
+            {"median_dt_mm", med(t)}, {"median_dr_deg", med(r)}};
+  }
+};
+
+void score(const Catalog& cat, const std::vector<SceneObject>& truth, const std::vector<SceneObject>& est, Tally& t) {
+  std::vector<bool> used(est.size(), false);
+  for (const auto& gt : truth) {
+    ++t.total;
+    const ObjectModel* m = cat.find(gt.object_id);
+    double best_dt = 1e9, best_dr = 1e9;
+    int best = -1;
+    for (size_t i = 0; i < est.size(); ++i) {
+      if (used[i] || est[i].object_id != gt.object_id) continue;
+      const PoseError e = pose_error(*m, est[i].camera_from_object, gt.camera_from_object);
+      if (e.translation < best_dt) best_dt = e.translation, best_dr = e.rotation, best = int(i);
+    }
+    if (best < 0) continue;
+    used[size_t(best)] = true;
+    t.dt_mm.push_back(best_dt * 1000);
+    t.dr_deg.push_back(best_dr / kDeg);
+    t.good += best_dt <= 0.02 && best_dr <= 20 * kDeg;
+  }
+}
+
+EstimateOptions paper_options(int threads) {
+  EstimateOptions o;
+  o.particles = 625;
+  o.iterations = 400;
+  o.threads = threads;
+  o.coarse_fraction = 0;  // full resolution throughout
+  o.roi_side = 128;
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int n_scenes = 5, n_ycbv = 3, n_paper = 1, threads = 0;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--scenes")) n_scenes = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--ycbv-frames")) n_ycbv = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--paper-scenes")) n_paper = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
+  }
+  json out;
+  try {
+    // ---- Synthetic 4-object scenes. -------------------------------------------------------------
+    const Catalog cat = make_tableware();
+    Camera cam;
+    cam.fx = cam.fy = 575;
+    cam.cx = 319.5;
+    cam.cy = 239.5;
+    cam.width = 640;
+    cam.height = 480;
+    const int ids[5] = {3, 4, 5, 6, 7};
+    Tally fast, paper;
+    for (int s = 0; s < n_scenes; ++s) {
+      Rng rng(mix_seed(2024, uint64_t(s)));
+      std::vector<SceneObject> objs;
+      // Four distinct objects on a 2 x 2 grid with jitter (they touch, and partly occlude).
+      const double gx[4] = {-0.09, 0.09, -0.09, 0.09}, gy[4] = {-0.07, -0.07, 0.08, 0.08};
+      std::vector<int> pool(ids, ids + 5);
+      for (int k = 0; k < 4; ++k) {
+        const size_t pick = rng.below(pool.size());
+        SceneObject o;
+        o.object_id = pool[pick];
+        pool.erase(pool.begin() + long(pick));
+        o.camera_from_object = Eigen::Translation3d(gx[k] + rng.uniform(-0.015, 0.015), gy[k] + rng.uniform(-0.015, 0.015), 0) *
+                               Eigen::AngleAxisd(rng.uniform(0, 6.283), Eigen::Vector3d::UnitZ());
+        objs.push_back(o);
+      }
+      const Pose cft = camera_from_table_looking_down(rng.uniform(0.8, 1.0), rng.uniform(40, 60));
+      const SyntheticFrame f = render_synthetic_frame(cat, objs, cam, cft, 0.0015, 0.01, uint64_t(s));
+      for (int config = 0; config < 2; ++config) {
+        if (config == 1 && s >= n_paper) break;
+        EstimateOptions o = config == 0 ? EstimateOptions{} : paper_options(threads);
+        o.threads = threads;
+        const auto t0 = std::chrono::steady_clock::now();
+        const EstimateResult r = estimate_scene(f.depth, cam, cat, f.detections, int(f.detections.size()), o);
+        Tally& t = config == 0 ? fast : paper;
+        t.seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        score(cat, f.truth.objects, r.scene.objects, t);
+      }
+    }
+    out["synthetic_4_objects"] = {fast.summary("default"), paper.summary("paper_budget_full_roi")};
+
+    // ---- Real YCB-Video frames. ------------------------------------------------------------------
+    const std::string root = std::string(SRP_SHARED_DATA) + "/ycbv-dev";
+    if (n_ycbv > 0 && std::filesystem::is_directory(root)) {
+      const Catalog ycb = load_catalog(root + "/models");
+      Tally yt;
+      json per_frame = json::array();
+      for (const char* scene : {"000000", "000001", "000002"}) {
+        const std::string dir = root + "/test/" + scene;
+        const auto cams = read_scene_camera(dir + "/scene_camera.json");
+        const auto gts = read_scene_gt(dir + "/scene_gt.json");
+        const auto infos = read_scene_gt_info(dir + "/scene_gt_info.json");
+        int done = 0;
+        for (const auto& [im, bc] : cams) {
+          if (done++ >= n_ycbv) break;
+          char name[32];
+          std::snprintf(name, sizeof name, "/depth/%06d.png", im);
+          const DepthImage depth = read_depth_png(dir + name, bc.depth_scale);
+          Camera c = bc.camera;
+          c.width = depth.width;
+          c.height = depth.height;
+          std::vector<Detection> dets;
+          std::vector<SceneObject> truth;
+          const auto& gt = gts.at(im);
+          const auto& info = infos.at(im);
+          for (size_t k = 0; k < gt.size(); ++k) {
+            if (info[k].bbox_visib[2] <= 0) continue;
+            Detection d;
+            d.box = {info[k].bbox_visib[0], info[k].bbox_visib[1], info[k].bbox_visib[2], info[k].bbox_visib[3]};
+            d.scores[gt[k].obj_id] = 0.5 + 0.4 * std::min(1.0, info[k].px_count_visib / 20000.0);
+            dets.push_back(d);
+            SceneObject so;
+            so.object_id = gt[k].obj_id;
+            so.camera_from_object = gt[k].camera_from_model;
+            truth.push_back(so);
+          }
+          EstimateOptions o;
+          o.threads = threads;
+          const auto t0 = std::chrono::steady_clock::now();
+          const EstimateResult r = estimate_scene(depth, c, ycb, dets, int(dets.size()), o);
+          const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          yt.seconds.push_back(secs);
+          Tally one;
+          score(ycb, truth, r.scene.objects, one);
+          score(ycb, truth, r.scene.objects, yt);
+          per_frame.push_back({{"scene", scene}, {"im", im}, {"seconds", secs}, {"dt_mm", one.dt_mm}, {"dr_deg", one.dr_deg}});
+        }
+      }
+      out["ycbv_dev"] = {{"default", yt.summary("default")}, {"frames", per_frame},
+                         {"note", "rotation error ignores the symmetries models_info does not annotate (can, marker, block, brick)"}};
+    } else {
+      out["ycbv_dev"] = "skipped (no ../shared/data/ycbv-dev)";
+    }
+  } catch (const Error& e) {
+    std::fprintf(stderr, "bench_estimate: %s\n", e.what());
+    return 1;
+  }
+  std::printf("%s\n", out.dump(2).c_str());
+  return 0;
+}
