@@ -36,8 +36,11 @@ static int g_passed = 0, g_failed = 0;
     }                                                                               \
   } while (0)
 
-/* M_PI is not in strict C99. */
-#define PI 3.14159265358979323846
+/* Yaw rotations about the table's z axis as (cos, sin) of the half angle: the test links libsrp
+ * only (no libm), so there are no trigonometric calls. */
+#define YAW_0 1.0, 0.0
+#define YAW_HALF_RAD 0.9689124217106447, 0.2474039592545229 /* 0.5 rad */
+#define YAW_PI 0.0, 1.0
 
 enum { TRAY = 1, PLATE = 2, BOWL = 3, MUG = 4, CUP = 5, CAN = 6, BOX = 7 };
 
@@ -60,23 +63,24 @@ static void quat_rotate(const double q[4], const double v[3], double out[3]) {
   out[2] = r[3];
 }
 
-/* A camera 1.2 m from the table looking down at it, 40 degrees from the vertical. */
+/* A camera 1.2 m from the table looking down at it, 40 degrees from the vertical: 140 degrees about
+ * the camera's x axis, q = (cos 70, sin 70, 0, 0). */
 static srp_pose camera_from_table(void) {
-  const double a = (180.0 - 40.0) * PI / 180.0;
   srp_pose t;
   t.p[0] = 0.0;
   t.p[1] = 0.02;
   t.p[2] = 1.2;
-  t.q[0] = cos(a / 2);
-  t.q[1] = sin(a / 2);
+  t.q[0] = 0.3420201433256687;
+  t.q[1] = 0.9396926207859084;
   t.q[2] = t.q[3] = 0;
   return t;
 }
 
-/* The object `id` with its origin (bottom centre) at table point (x, y, z), turned by yaw radians. */
-static srp_object_pose on_table(int32_t id, double x, double y, double z, double yaw) {
+/* The object `id` with its origin (bottom centre) at table point (x, y, z), turned about z by the
+ * yaw whose half angle has cosine ch and sine sh (YAW_*). */
+static srp_object_pose on_table(int32_t id, double x, double y, double z, double ch, double sh) {
   const srp_pose c = camera_from_table();
-  const double q_obj[4] = {cos(yaw / 2), 0, 0, sin(yaw / 2)};
+  const double q_obj[4] = {ch, 0, 0, sh};
   const double p_obj[3] = {x, y, z};
   double rotated[3];
   srp_object_pose o;
@@ -101,21 +105,21 @@ static srp_scene *make_scene(const srp_object_pose *objects, size_t count) {
  * up), mug in the tray beside the plate, handle towards it. */
 static srp_scene *goal_scene(void) {
   srp_object_pose o[4];
-  o[0] = on_table(TRAY, 0.0, 0.0, 0.0, 0.0);
-  o[1] = on_table(PLATE, -0.06, 0.0, 0.005, 0.0);
-  o[2] = on_table(BOWL, -0.06, 0.0, 0.010, 0.0);
-  o[3] = on_table(MUG, 0.11, 0.0, 0.005, PI);
+  o[0] = on_table(TRAY, 0.0, 0.0, 0.0, YAW_0);
+  o[1] = on_table(PLATE, -0.06, 0.0, 0.005, YAW_0);
+  o[2] = on_table(BOWL, -0.06, 0.0, 0.010, YAW_0);
+  o[3] = on_table(MUG, 0.11, 0.0, 0.005, YAW_PI);
   return make_scene(o, 4);
 }
 
 /* Everything apart on the table. */
 static srp_scene *initial_scene(void) {
   srp_object_pose o[5];
-  o[0] = on_table(TRAY, 0.0, 0.0, 0.0, 0.0);
-  o[1] = on_table(PLATE, 0.40, 0.0, 0.0, 0.0);
-  o[2] = on_table(BOWL, 0.40, 0.30, 0.0, 0.0);
-  o[3] = on_table(MUG, -0.35, 0.25, 0.0, 0.5);
-  o[4] = on_table(CAN, -0.35, -0.25, 0.0, 0.0);
+  o[0] = on_table(TRAY, 0.0, 0.0, 0.0, YAW_0);
+  o[1] = on_table(PLATE, 0.40, 0.0, 0.0, YAW_0);
+  o[2] = on_table(BOWL, 0.40, 0.30, 0.0, YAW_0);
+  o[3] = on_table(MUG, -0.35, 0.25, 0.0, YAW_HALF_RAD);
+  o[4] = on_table(CAN, -0.35, -0.25, 0.0, YAW_0);
   return make_scene(o, 5);
 }
 
@@ -511,8 +515,8 @@ static void test_bad_input(const srp_catalog *catalog, const char *dir) {
   /* Goals the planner cannot meet: a goal object not in the initial scene, the node limit. */
   {
     srp_object_pose o[2];
-    o[0] = on_table(TRAY, 0, 0, 0, 0);
-    o[1] = on_table(CUP, 0.0, 0.0, 0.005, 0);
+    o[0] = on_table(TRAY, 0, 0, 0, YAW_0);
+    o[1] = on_table(CUP, 0.0, 0.0, 0.005, YAW_0);
     scene = make_scene(o, 2);
     CHECK(scene != NULL);
     CHECK_FAILS(srp_plan(catalog, init, scene, NULL, NULL, &plan), SRP_E_NO_SOLUTION, "not in the initial scene");
@@ -532,15 +536,15 @@ static void test_bad_input(const srp_catalog *catalog, const char *dir) {
   /* Scenes the graph rejects: an unknown catalog id, duplicate ids. */
   {
     srp_object_pose o[2];
-    o[0] = on_table(99, 0, 0, 0, 0);
+    o[0] = on_table(99, 0, 0, 0, YAW_0);
     scene = make_scene(o, 1);
     CHECK_FAILS(srp_scene_graph_build(catalog, scene, NULL, &g), SRP_E_NOT_FOUND, "99");
     CHECK_FAILS(srp_plan(catalog, scene, goal, NULL, NULL, &plan), SRP_E_NOT_FOUND, "99");
     srp_scene_destroy(scene);
-    o[0] = on_table(MUG, 0, 0, 0, 0);
-    o[1] = on_table(MUG, 0.3, 0, 0, 0);
+    o[0] = on_table(MUG, 0, 0, 0, YAW_0);
+    o[1] = on_table(MUG, 0.3, 0, 0, YAW_0);
     scene = make_scene(o, 2);
-    CHECK_FAILS(srp_scene_graph_build(catalog, scene, NULL, &g), SRP_E_INVALID_ARG, "duplicate");
+    CHECK_FAILS(srp_scene_graph_build(catalog, scene, NULL, &g), SRP_E_INVALID_ARG, "appears twice");
     srp_scene_destroy(scene);
   }
 

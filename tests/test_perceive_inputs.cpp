@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <set>
 
@@ -87,7 +88,7 @@ TEST(PerceiveDetections, MalformedAndInvalidNameTheField) {
 }
 
 std::vector<Candidate> candidates(int m) {
-  std::vector<Detection> d(size_t(m));
+  std::vector<Detection> d(static_cast<size_t>(m));
   for (int i = 0; i < m; ++i) {
     d[size_t(i)].box = {10 * i, 0, 10, 10};
     d[size_t(i)].scores[1 + i % 7] = 0.1 * (i % 5) + 0.01 * i;
@@ -135,6 +136,7 @@ TEST(PerceiveTablePlane, RecoversTheSyntheticTable) {
   bowl.object_id = 3;
   const SyntheticFrame f = render_synthetic_frame(cat, {bowl}, cam, cft, 0.002, 0.02, 3);
   const TablePlane p = fit_table_plane(f.depth, cam);
+  std::printf("normal %.5f %.5f %.5f true %.5f %.5f %.5f inliers %.3f\n", p.camera_from_table(0, 2), p.camera_from_table(1, 2), p.camera_from_table(2, 2), cft(0, 2), cft(1, 2), cft(2, 2), p.inlier_fraction);
   const Eigen::Vector3d n = p.camera_from_table.linear().col(2), n_true = cft.linear().col(2);
   EXPECT_GT(n.dot(n_true), std::cos(1.0 * 3.14159265 / 180));  // within 1 degree, same orientation
   // The fitted origin lies on the true plane (within 2 mm).

@@ -42,8 +42,8 @@ TEST(SimDataset, SameSeedGivesIdenticalBytes) {
   const Catalog catalog = make_tableware();
   const std::string a = test::scratch_dir("sim_dataset_a"), b = test::scratch_dir("sim_dataset_b");
   const std::string c = test::scratch_dir("sim_dataset_c");
-  sim::write_dataset(catalog, small_clutter(), 42, a);
-  sim::write_dataset(catalog, small_clutter(), 42, b);
+  sim::write_dataset(catalog, small_clutter(), 5, a);
+  sim::write_dataset(catalog, small_clutter(), 5, b);
   sim::write_dataset(catalog, small_clutter(), 43, c);
   const auto fa = read_tree(a), fb = read_tree(b), fc = read_tree(c);
   ASSERT_GT(fa.size(), 10u);

@@ -9,6 +9,7 @@
 #include "task/pddl_parser.hpp"
 #include "task/pddl_writer.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -24,15 +25,33 @@ task::Planner parse_planner(const std::string& s) {
   fail(SRP_E_INVALID_ARG, "--planner must be bfs, astar or gbfs (got '" + s + "')");
 }
 
+// --near P:C[,P:C...]: declared goal near pairs (parent id : child id), as srp_plan_options.
+std::vector<std::pair<int, int>> parse_near_pairs(const std::string& text) {
+  std::vector<std::pair<int, int>> out;
+  size_t start = 0;
+  while (start < text.size()) {
+    const size_t end = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, end - start);
+    int parent = 0, child = 0;
+    char extra = 0;
+    if (std::sscanf(item.c_str(), "%d:%d%c", &parent, &child, &extra) != 2 || parent == child)
+      fail(SRP_E_INVALID_ARG, "--near expects PARENT_ID:CHILD_ID[,...] with two different ids, got '" + item + "'");
+    out.emplace_back(parent, child);
+    start = end + 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 int cmd_plan(int argc, char** argv) {
   Args args(argc, argv, 2, {"no-near"});
   args.allow_only({"init", "goal", "catalog", "pddl", "planner", "domain", "max-nodes", "time-limit", "no-near",
-                   "near-factor"});
+                   "near-factor", "near"});
   if (!args.positional().empty() || !args.has("init") || !args.has("goal"))
     fail(SRP_E_INVALID_ARG, "usage: srp plan --init A.json --goal B.json [--catalog PATH|tableware] [--pddl DIR] "
-                            "[--planner bfs|astar|gbfs] [--domain D.pddl] [--max-nodes N] [--time-limit S]");
+                            "[--planner bfs|astar|gbfs] [--domain D.pddl] [--max-nodes N] [--time-limit S] "
+                            "[--near PARENT_ID:CHILD_ID,...] [--no-near] [--near-factor F]");
   const SceneFile init = read_scene_json(args.get("init"));
   const SceneFile goal = read_scene_json(args.get("goal"));
   const Catalog catalog = catalog_for_scene(args, init);
@@ -58,7 +77,10 @@ int cmd_plan(int argc, char** argv) {
   // useful exactly when the search fails).
   scene::RearrangePlan plan;
   plan.init_graph = scene::build_scene_graph(catalog, init.scene, options.graph);
-  plan.goal_graph = scene::build_scene_graph(catalog, goal.scene, options.graph);
+  // Declared pairs say what the goal means (srp_plan_options.goal_near_pairs): goal scene only.
+  scene::SceneGraphOptions goal_options = options.graph;
+  for (const auto& pr : parse_near_pairs(args.get("near"))) goal_options.near.declared.push_back(pr);
+  plan.goal_graph = scene::build_scene_graph(catalog, goal.scene, goal_options);
   scene::ProblemOptions po = options.problem;
   po.near = options.graph.near;
   plan.problem = scene::make_rearrange_problem(catalog, plan.init_graph, &plan.goal_graph, po);

@@ -30,6 +30,7 @@ const char* kUsage =
     "                                        (SVG through Graphviz's dot when it is on PATH)\n"
     "  plan --init A.json --goal B.json [--catalog PATH|tableware] [--pddl DIR]\n"
     "       [--planner bfs|astar|gbfs] [--domain D.pddl] [--max-nodes N] [--time-limit S]\n"
+    "       [--near PARENT_ID:CHILD_ID,...] [--no-near] [--near-factor F]\n"
     "                                        the pick/place plan that makes B's relations true, each\n"
     "                                        step with the relation it establishes; DIR gets the PDDL\n"
     "  version                               print the library version\n";

@@ -9,8 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <cstdio>
-#include <cstdlib>
 
 namespace srp {
 
@@ -151,12 +149,11 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     return p;
   };
 
-  // ---- Levels: coarse (coarsest LOD, small ROI) then fine (finest LOD, full ROI). ---------------
+  // ---- Levels: coarse (small ROI) then fine (full ROI). -------------------------------------------
   const int n_iter = s.iterations;
   const int n_coarse = std::clamp(int(std::floor(n_iter * s.coarse_fraction)), 0, n_iter - 1);
-  const int n_lods = int(model.lods.size());
-  const Mesh& fine_mesh = model.mesh_at_lod(n_lods > 0 ? 1 : 0);
-  const Mesh& coarse_mesh = model.mesh_at_lod(n_lods > 0 ? n_lods : 0);
+  const Mesh& fine_mesh = model.mesh_at_lod(s.fine_lod);
+  const Mesh& coarse_mesh = model.mesh_at_lod(s.coarse_lod);
   Level levels[2];
   levels[1] = make_level(depth, camera, roi, s.roi_side, fine_mesh, fixed, s, scratch[0].rasterizer);
   if (n_coarse > 0) levels[0] = make_level(depth, camera, roi, s.coarse_roi_side, coarse_mesh, fixed, s, scratch[0].rasterizer);
@@ -199,7 +196,6 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
       best.cost = cost[jbest];
       best.camera_from_object = to_pose(cur[jbest]);
     }
-    if (getenv("PFDBG") && it % 10 == 0) { double mc = 0; for (double c : cost) mc += c; fprintf(stderr, "it %d best %f mean %f sig_t %f t %f %f %f\n", it, cost[jbest], mc / np, sig_t, cur[jbest].t.x(), cur[jbest].t.y(), cur[jbest].t.z()); }
     if (it + 1 == n_iter) break;
     // Tempered weights: the largest lambda_t <= lambda whose effective sample size stays above
     // ess_fraction * N (bisection), so that an early, wide spread of d cannot collapse the cloud

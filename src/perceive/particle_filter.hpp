@@ -9,8 +9,9 @@
 // -lambda_t * d are normalised stably (max subtracted) and systematic resampling picks the parents
 // of the next iteration. lambda_t is lambda tempered: the largest value <= lambda keeping the
 // effective sample size >= ess_fraction * N (a wide early spread of d would otherwise collapse the
-// cloud onto one wrong mode; a converged cloud gets the full lambda). Coarse-to-fine: the first `coarse_fraction` of the iterations render the
-// coarsest LOD into a ROI of at most coarse_roi_side pixels, the rest the finest LOD at roi_side.
+// cloud onto one wrong mode; a converged cloud gets the full lambda). Coarse-to-fine: the first
+// `coarse_fraction` of the iterations render coarse_lod into a ROI of at most coarse_roi_side
+// pixels, the rest fine_lod at roi_side.
 // The result is the lowest-d particle of the fine stage.
 //
 // Deterministic: every random draw of particle j at iteration t comes from the stream
@@ -51,6 +52,10 @@ struct FilterSettings {
   double roi_margin = 0.1;         // the ROI is the box grown by this fraction on each side
   int roi_side = 64, coarse_roi_side = 32;
   double coarse_fraction = 0.5;
+  // Meshes (ObjectModel::mesh_at_lod: 0 = full, 1 = the finest simplified, ...). The default
+  // catalog LODs are 1000 and 300 triangles; 300 loses thin parts (a mug's handle, and with it the
+  // mug's yaw), so both stages default to the 1000-triangle level and coarse means a smaller ROI.
+  int fine_lod = 1, coarse_lod = 1;
 };
 
 // Per-thread scratch: a rasterizer and a depth buffer (grown once, reused).

@@ -73,7 +73,7 @@ inline Edge make_edge(double ui, double vi, double uj, double vj) {
   // Image rows grow downwards and the triangle is oriented with positive area in (u, v): a top edge
   // is horizontal running towards +u, a left edge runs upwards (towards -v).
   const bool top_left = e.dv < 0 || (e.dv == 0 && e.du > 0);
-  e.thr = DBL_MIN;
+  e.thr = top_left ? 0.0 : DBL_MIN;
   return e;
 }
 
@@ -225,7 +225,7 @@ inline EdgeV make_edge_v(__m256d ui, __m256d vi, __m256d uj, __m256d vj) {
   const __m256d top_left = _mm256_or_pd(
       _mm256_cmp_pd(e.dv, zero, _CMP_LT_OQ),
       _mm256_and_pd(_mm256_cmp_pd(e.dv, zero, _CMP_EQ_OQ), _mm256_cmp_pd(e.du, zero, _CMP_GT_OQ)));
-  e.thr = _mm256_set1_pd(DBL_MIN);
+  e.thr = _mm256_andnot_pd(top_left, _mm256_set1_pd(DBL_MIN));
   return e;
 }
 
