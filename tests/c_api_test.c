@@ -141,7 +141,8 @@ static void test_catalog(const char *dir, srp_catalog **out) {
     CHECK(info.bbox_max[0] > info.bbox_min[0]);
     if (info.symmetry == SRP_SYMMETRY_DISCRETE) {
       srp_pose s;
-      CHECK(info.num_symmetries == 3);
+      CHECK(info.num_symmetries >= 1);
+      if (info.id == 7) CHECK(info.num_symmetries == 3); /* the box: half turns about x, y, z */
       CHECK(srp_catalog_symmetry(catalog, i, 0, &s) == SRP_OK);
       CHECK_FAILS(srp_catalog_symmetry(catalog, i, info.num_symmetries, &s), SRP_E_INVALID_ARG, "symmetry_index");
     }
@@ -188,8 +189,8 @@ static void test_frame(void) {
   CHECK_FAILS(srp_frame_validate(&frame), SRP_E_INVALID_ARG, "struct_size");
 }
 
-/* A can (cylinder, origin at its bottom centre, axis z) seen from straight above at 0.8 m: the centre
- * pixel's depth is 0.8 m minus the can's height. */
+/* The box (0.16 x 0.10 x 0.06 m, origin at its bottom centre, z up) seen top-down with its bottom
+ * 0.8 m away: the centre pixel's depth is 0.8 m minus the box's height (its flat top). */
 static void test_render(const srp_catalog *catalog) {
   const srp_intrinsics k = vga();
   const size_t n = (size_t)k.width * (size_t)k.height;
@@ -203,11 +204,11 @@ static void test_render(const srp_catalog *catalog) {
   int32_t index = 0;
   size_t i, covered = 0, agree = 0, both = 0;
 
-  CHECK(srp_catalog_find(catalog, 6, &index) == SRP_OK);
+  CHECK(srp_catalog_find(catalog, 7, &index) == SRP_OK);
   info.struct_size = sizeof info;
   CHECK(srp_catalog_object_info(catalog, index, &info) == SRP_OK);
-  placement.object_id = 6;
-  /* Camera looks down +z; the can's axis points back at the camera (rotate 180 degrees about x). */
+  placement.object_id = 7;
+  /* Camera looks down +z; the box's z axis points back at the camera (180 degrees about x). */
   placement.camera_from_object = pose_at(0, 0, 0.8);
   placement.camera_from_object.q[0] = 0;
   placement.camera_from_object.q[1] = 1;
@@ -254,7 +255,7 @@ static void test_render(const srp_catalog *catalog) {
   output.depth_capacity = n;
   placement.object_id = 4242;
   CHECK_FAILS(srp_render(catalog, &k, &placement, 1, &options, &output), SRP_E_NOT_FOUND, "placements[0].object_id 4242");
-  placement.object_id = 6;
+  placement.object_id = 7;
   placement.camera_from_object.p[0] = NAN;
   CHECK_FAILS(srp_render(catalog, &k, &placement, 1, &options, &output), SRP_E_INVALID_ARG, "camera_from_object.p[0]");
   placement.camera_from_object.p[0] = 0;
