@@ -6,6 +6,8 @@
 
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <vector>
 
 struct srp_catalog {
   srp::Catalog catalog;  // immutable after load
@@ -19,6 +21,14 @@ struct srp_catalog {
 
 struct srp_scene {
   srp::Scene scene;
+  // Filled by srp_estimate only.
+  struct EstimateInfo {
+    std::vector<double> hypothesis_log_likelihoods;
+    int best_hypothesis = -1, num_candidates = 0, filters_run = 0;
+    bool timed_out = false;
+    double seconds = 0;
+  };
+  std::optional<EstimateInfo> estimate;
 };
 
 #include "scene/rearrange.hpp"

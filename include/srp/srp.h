@@ -491,6 +491,84 @@ SRP_API srp_status srp_task_plan_problem_pddl(const srp_task_plan *plan, char *b
 /* Writes domain.pddl and problem.pddl into `directory` (created if missing). SRP_E_IO. */
 SRP_API srp_status srp_task_plan_write_pddl(const srp_task_plan *plan, const char *directory);
 
+/* ---------------------------------------------------------------------------------------------
+ * Perception: srp_estimate (DIGEST). Detections -> candidates (argmax label, box) -> scene
+ * hypotheses (C(m, N_c) when N_c <= m, else one with all m) -> per-hypothesis particle filtering on
+ * rendered depth, objects in order of detection confidence -> ranking by likelihood.
+ * ------------------------------------------------------------------------------------------- */
+
+/* One detection from any external detector: a box and either one label + score (num_scores == 0)
+ * or confidences for several classes (class_ids[k] -> class_scores[k], k < num_scores; the
+ * candidate takes the argmax). Boxes are clipped to the image; one wholly outside is an error. */
+typedef struct srp_detection {
+  double x, y, width, height; /* pixels; (x, y) the top-left corner */
+  int32_t label;              /* catalog id, when num_scores == 0 */
+  double score;               /* >= 0, finite */
+  int32_t num_scores;
+  const int32_t *class_ids;   /* catalog ids; may be NULL when num_scores == 0 */
+  const double *class_scores; /* >= 0, finite */
+} srp_detection;
+
+typedef int32_t srp_pose_mode;
+#define SRP_MODE_6DOF 0 /* arbitrary 6-DoF poses (orientation uniform on SO(3) at start) */
+#define SRP_MODE_3DOF 1 /* upright on the table, uniform yaw about its normal (needs a table) */
+
+/* Progress of a long call. */
+typedef struct srp_progress {
+  uint32_t struct_size;
+  double fraction; /* 0..1 */
+} srp_progress;
+/* Return nonzero to cancel: the call then returns SRP_E_CANCELLED promptly. Called on the calling
+ * thread. */
+typedef int (*srp_progress_fn)(const srp_progress *progress, void *user);
+
+typedef struct srp_estimate_options {
+  uint32_t struct_size;
+  srp_pose_mode mode;        /* default SRP_MODE_6DOF */
+  int32_t particles;         /* per object; default 625 (the paper's) */
+  int32_t iterations;        /* per hypothesis, split evenly over its objects; default 400 */
+  double lambda;             /* w = exp(-lambda * d), d the mean truncated distance (m); 30000 */
+  double truncation;         /* per-pixel distance cap tau, metres; default 0.02 */
+  uint64_t seed;             /* default 1; same seed -> same scene for any thread count */
+  int32_t threads;           /* 0 = all cores */
+  double time_budget_s;      /* <= 0: none */
+  int32_t timeout_returns_best; /* 1: when the budget runs out return the best finished hypothesis */
+  int32_t max_hypotheses;    /* cap on C(m, N_c); default 1000 */
+  srp_progress_fn progress;  /* may be NULL */
+  void *progress_user;
+} srp_estimate_options;
+
+SRP_API void srp_estimate_options_init(srp_estimate_options *options);
+
+/* Estimates num_objects objects (N_c, 1..64) in the frame from detections[0..num_detections).
+ * The frame's camera_from_table is used when given, else the table plane is fitted to the depth
+ * (RANSAC). *out gets a scene (poses in the camera frame, scores in [0, 1]: the fraction of each
+ * object's rendered pixels explained by the observed depth) with its hypotheses' likelihoods.
+ * Returns SRP_E_INVALID_ARG (frame, detections, options; the message names the field),
+ * SRP_E_NOT_FOUND (a detection's label is not in the catalog), SRP_E_TIMEOUT, SRP_E_CANCELLED,
+ * SRP_E_NO_SOLUTION (no detections; 3-DoF and no table plane found in the depth). The catalog may be shared between
+ * threads; everything else is borrowed for the call. */
+SRP_API srp_status srp_estimate(const srp_catalog *catalog, const srp_frame *frame,
+                                const srp_detection *detections, size_t num_detections,
+                                int32_t num_objects, const srp_estimate_options *options,
+                                srp_scene **out);
+
+/* For a scene made by srp_estimate: how it was found. Set out->struct_size before the call.
+ * SRP_E_NOT_FOUND for a scene not made by srp_estimate. */
+typedef struct srp_estimate_info {
+  uint32_t struct_size;
+  int32_t num_hypotheses;
+  int32_t best_hypothesis;
+  int32_t num_candidates;
+  int32_t filters_run;     /* object filters computed after sharing between hypotheses */
+  int32_t timed_out;       /* 1 when the time budget cut it short */
+  double seconds;
+} srp_estimate_info;
+
+SRP_API srp_status srp_scene_estimate_info(const srp_scene *scene, srp_estimate_info *out);
+/* Log-likelihood (-lambda * d) of hypothesis index in [0, num_hypotheses); -inf if unfinished. */
+SRP_API srp_status srp_scene_hypothesis_log_likelihood(const srp_scene *scene, int32_t index, double *out);
+
 #ifdef __cplusplus
 }
 #endif

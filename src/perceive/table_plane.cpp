@@ -17,8 +17,10 @@ TablePlane fit_table_plane(const DepthImage& depth, const Camera& camera, const 
                                 std::to_string(camera.height));
   const int stride = std::max(1, options.stride);
   std::vector<Eigen::Vector3d> pts;
+  size_t sampled = 0;  // every sampled pixel, with depth or not: the table must fill part of the view
   for (int y = stride / 2; y < depth.height; y += stride)
     for (int x = stride / 2; x < depth.width; x += stride) {
+      ++sampled;
       const float z = depth.at(x, y);
       if (z > 0 && std::isfinite(z)) pts.push_back(camera.unproject(x, y, z));
     }
@@ -45,9 +47,11 @@ TablePlane fit_table_plane(const DepthImage& depth, const Camera& camera, const 
       best_d = d;
     }
   }
-  if (best_count < 3 || double(best_count) < options.min_inlier_fraction * double(n))
-    fail(SRP_E_NO_SOLUTION, "depth: no plane holds " + std::to_string(int(options.min_inlier_fraction * 100)) +
-                                " % of the valid points (no table in view?)");
+  // Relative to the whole image, not to the valid points: otherwise the largest face of a lone
+  // object in an otherwise empty frame passes for the table.
+  if (best_count < 3 || double(best_count) < options.min_inlier_fraction * double(sampled))
+    fail(SRP_E_NO_SOLUTION, "depth: no plane covers " + std::to_string(int(options.min_inlier_fraction * 100)) +
+                                " % of the image (no table in view?)");
   // Least-squares refit on the inliers: the normal is the smallest principal axis.
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   std::vector<const Eigen::Vector3d*> inl;

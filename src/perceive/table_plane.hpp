@@ -16,7 +16,7 @@ struct TablePlaneOptions {
   int iterations = 300;            // RANSAC samples
   double inlier_distance = 0.01;   // metres
   uint64_t seed = 1;
-  double min_inlier_fraction = 0.1;  // of the sampled valid points; below it: SRP_E_NO_SOLUTION
+  double min_inlier_fraction = 0.1;  // of all sampled pixels (valid or not); below: SRP_E_NO_SOLUTION
 };
 
 struct TablePlane {
