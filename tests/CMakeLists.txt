@@ -22,7 +22,7 @@ foreach(src ${SRP_C_TESTS})
   add_executable(${name} ${src})
   set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   target_compile_options(${name} PRIVATE -Wall -Wextra -pedantic -Werror)
-  target_link_libraries(${name} PRIVATE srp)
+  target_link_libraries(${name} PRIVATE srp m)
   add_test(NAME ${name} COMMAND ${name} ${CMAKE_BINARY_DIR}/test-work/${name})
 endforeach()
 

@@ -2,32 +2,13 @@
  * the detection, the pose recovered; cancellation and bad input. argv[1]: a scratch directory. */
 #include <srp/srp.h>
 
+#include "c_check.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-static int g_passed = 0, g_failed = 0;
-#define CHECK(cond)                                                                                     \
-  do {                                                                                                  \
-    if (cond) {                                                                                         \
-      ++g_passed;                                                                                       \
-    } else {                                                                                            \
-      ++g_failed;                                                                                       \
-      fprintf(stderr, "%s:%d: CHECK failed: %s (last error: %s)\n", __FILE__, __LINE__, #cond, srp_last_error()); \
-    }                                                                                                   \
-  } while (0)
-#define CHECK_FAILS(call, status, needle)                                                           \
-  do {                                                                                              \
-    srp_status s_ = (call);                                                                         \
-    if (s_ == (status) && strstr(srp_last_error(), (needle)) != NULL) {                             \
-      ++g_passed;                                                                                   \
-    } else {                                                                                        \
-      ++g_failed;                                                                                   \
-      fprintf(stderr, "%s:%d: %s returned %d, message '%s', wanted %d '%s'\n", __FILE__, __LINE__, \
-              #call, (int)s_, srp_last_error(), (int)(status), (needle));                           \
-    }                                                                                               \
-  } while (0)
 
 /* The box's centre (0.03 m above its bottom-centre origin along its z axis) in the camera frame:
  * invariant under the box's half-turn symmetries, unlike the origin. */

@@ -4,37 +4,13 @@
  * argv[1]: a scratch directory. Prints "N passed, N failed". */
 #include <srp/srp.h>
 
+#include "c_check.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-static int g_passed = 0, g_failed = 0;
-
-#define CHECK(cond)                                                           \
-  do {                                                                        \
-    if (cond) {                                                               \
-      ++g_passed;                                                             \
-    } else {                                                                  \
-      ++g_failed;                                                             \
-      fprintf(stderr, "%s:%d: CHECK failed: %s (last error: %s)\n", __FILE__, \
-              __LINE__, #cond, srp_last_error());                             \
-    }                                                                         \
-  } while (0)
-
-/* The call fails with `status` and the message mentions `needle`. */
-#define CHECK_FAILS(call, status, needle)                                           \
-  do {                                                                              \
-    srp_status s_ = (call);                                                         \
-    if (s_ == (status) && strstr(srp_last_error(), (needle)) != NULL) {             \
-      ++g_passed;                                                                   \
-    } else {                                                                        \
-      ++g_failed;                                                                   \
-      fprintf(stderr, "%s:%d: %s returned %d (%s), message '%s', wanted %d '%s'\n", \
-              __FILE__, __LINE__, #call, (int)s_, srp_status_str(s_),               \
-              srp_last_error(), (int)(status), (needle));                           \
-    }                                                                               \
-  } while (0)
 
 /* Yaw rotations about the table's z axis as (cos, sin) of the half angle: the test links libsrp
  * only (no libm), so there are no trigonometric calls. */

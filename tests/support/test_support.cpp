@@ -1,5 +1,7 @@
 #include "support/test_support.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 
@@ -7,7 +9,11 @@ namespace srp::test {
 
 std::string scratch_dir(const std::string& name) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::current_path() / "test-work" / name;
+  // One folder per running test: ctest runs tests in parallel processes, so two tests of one
+  // fixture must never share (and wipe) each other's scratch space.
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string test = info ? std::string(info->test_suite_name()) + "." + info->name() : "no-test";
+  const fs::path dir = fs::current_path() / "test-work" / test / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();

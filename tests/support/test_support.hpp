@@ -7,7 +7,7 @@
 
 namespace srp::test {
 
-// A fresh, empty directory under the build tree's test-work/ for this test.
+// A fresh, empty directory test-work/<Suite.Test>/<name> under the working directory.
 std::string scratch_dir(const std::string& name);
 // ../shared/data when present, else "" (tests then GTEST_SKIP()).
 std::string shared_data_dir();
