@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 
@@ -11,8 +13,14 @@ std::string scratch_dir(const std::string& name) {
   namespace fs = std::filesystem;
   // One folder per running test: ctest runs tests in parallel processes, so two tests of one
   // fixture must never share (and wipe) each other's scratch space.
-  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string test = info ? std::string(info->test_suite_name()) + "." + info->name() : "no-test";
+  // Outside a test (a fixture's SetUpTestSuite) the suite name plus the process id is unique: ctest
+  // runs each test of a suite in its own process, each with its own SetUpTestSuite.
+  const ::testing::UnitTest* unit = ::testing::UnitTest::GetInstance();
+  const ::testing::TestInfo* info = unit->current_test_info();
+  const ::testing::TestSuite* suite = unit->current_test_suite();
+  const std::string test = info    ? std::string(info->test_suite_name()) + "." + info->name()
+                           : suite ? std::string(suite->name()) + ".suite-" + std::to_string(::getpid())
+                                   : "no-test-" + std::to_string(::getpid());
   const fs::path dir = fs::current_path() / "test-work" / test / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
