@@ -21,16 +21,7 @@ void write_text(const std::string& path, const std::string& text) {
   f << text;
 }
 
-template <class F>
-void expect_error(F fn, srp_status code, const std::vector<std::string>& needles) {
-  try {
-    fn();
-    ADD_FAILURE() << "no error thrown";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), code) << e.what();
-    for (const std::string& n : needles) EXPECT_NE(std::string(e.what()).find(n), std::string::npos) << e.what() << "\n  lacks: " << n;
-  }
-}
+using test::expect_error;
 
 // A folder with a 10 cm cube in millimetres (cube.ply), ready for catalogs.
 std::string cube_folder(const std::string& name) {

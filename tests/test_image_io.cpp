@@ -17,15 +17,7 @@ using namespace srp;
 
 namespace {
 
-void expect_error(const std::function<void()>& fn, srp_status code, std::initializer_list<std::string> parts) {
-  try {
-    fn();
-    ADD_FAILURE() << "expected srp::Error " << code;
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), code) << e.what();
-    for (const auto& p : parts) EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what() << " lacks " << p;
-  }
-}
+using test::expect_error;
 
 std::string ycbv_scene() {
   const std::string d = test::shared_data_dir();

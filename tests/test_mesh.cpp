@@ -30,16 +30,7 @@ double signed_volume(const Mesh& m) {
 }
 
 // Expects `fn` to throw srp::Error with `code` and a message containing `needle`.
-template <class F>
-void expect_error(F fn, srp_status code, const std::string& needle) {
-  try {
-    fn();
-    ADD_FAILURE() << "no error thrown; expected " << code << " containing '" << needle << "'";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), code) << e.what();
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
-}
+using test::expect_error;
 
 std::string base64(const std::string& in) {
   static const char* tbl = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -176,7 +167,7 @@ TEST(Mesh, LoadsGltfWithEmbeddedBufferAndNodeTransform) {
 
 TEST(Mesh, LoadErrorsNameTheFile) {
   const std::string dir = test::scratch_dir("mesh_errors");
-  expect_error([&] { load_mesh(dir + "/missing.ply", 1.0); }, SRP_E_NOT_FOUND, dir + "/missing.ply");
+  expect_error([&] { load_mesh(dir + "/missing.ply", 1.0); }, SRP_E_NOT_FOUND, {dir + "/missing.ply"});
 
   write_text(dir + "/garbage.ply", "ply\nformat ascii 1.0\nelement vertex banana\nend_header\n1 2 3\n");
   expect_error([&] { load_mesh(dir + "/garbage.ply", 1.0); }, SRP_E_FORMAT, "garbage.ply");

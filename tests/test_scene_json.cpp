@@ -18,15 +18,7 @@ using nlohmann::json;
 
 namespace {
 
-void expect_error(const std::function<void()>& fn, srp_status code, std::initializer_list<std::string> parts) {
-  try {
-    fn();
-    ADD_FAILURE() << "expected srp::Error " << code;
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), code) << e.what();
-    for (const auto& p : parts) EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what() << " lacks " << p;
-  }
-}
+using test::expect_error;
 
 Pose make_pose(double ax, double ay, double az, double angle, double x, double y, double z) {
   Pose p = Pose::Identity();

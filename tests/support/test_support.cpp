@@ -1,5 +1,7 @@
 #include "support/test_support.hpp"
 
+#include "core/error.hpp"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -32,6 +34,17 @@ std::string shared_data_dir() {
   const char* env = std::getenv("SRP_SHARED_DATA");
   const fs::path dir = env ? fs::path(env) : fs::path(SRP_SHARED_DATA);
   return fs::is_directory(dir) ? fs::canonical(dir).string() : std::string();
+}
+
+void expect_error(const std::function<void()>& fn, srp_status code, const std::vector<std::string>& parts) {
+  try {
+    fn();
+    ADD_FAILURE() << "no srp::Error thrown; expected status " << code;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), code) << e.what();
+    for (const std::string& p : parts)
+      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what() << "\n  lacks: " << p;
+  }
 }
 
 Mesh make_cube(float side) {

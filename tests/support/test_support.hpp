@@ -3,7 +3,11 @@
 
 #include "model/mesh.hpp"
 
+#include <srp/srp.h>
+
+#include <functional>
 #include <string>
+#include <vector>
 
 namespace srp::test {
 
@@ -15,5 +19,12 @@ std::string shared_data_dir();
 Mesh make_cube(float side);
 // A UV sphere (closed, outward CCW) of `radius` with about 2 * rings * segments triangles.
 Mesh make_sphere(float radius, int rings, int segments);
+
+// fn() must throw srp::Error with `code` and a message containing every one of `parts` (gtest
+// failures otherwise).
+void expect_error(const std::function<void()>& fn, srp_status code, const std::vector<std::string>& parts);
+inline void expect_error(const std::function<void()>& fn, srp_status code, const char* part) {
+  expect_error(fn, code, std::vector<std::string>{part});
+}
 
 }  // namespace srp::test
