@@ -15,6 +15,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(SRP_BUILD_TESTS "Build the tests" ON)
 option(SRP_BUILD_BENCH "Build the benchmark programs" ON)
 option(SRP_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(SRP_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; implies SRP_SANITIZE)" OFF)
+option(SRP_TSAN "Build with ThreadSanitizer (clang; not with SRP_SANITIZE; scripts/tsan.sh)" OFF)
 option(SRP_NATIVE "Tune for the build machine's CPU (-march=native)" OFF)
 
 # ---- Dependencies: every one from Debian; a missing one names its package. -------------------
@@ -53,6 +55,8 @@ set(SRP_BULLET_INCLUDE_DIRS "")
 foreach(dir ${BULLET_INCLUDE_DIRS})
   list(APPEND SRP_BULLET_INCLUDE_DIRS ${BULLET_ROOT_DIR}/${dir})
 endforeach()
+find_package(urdfdom CONFIG QUIET)
+srp_require(urdfdom_FOUND liburdfdom-dev "urdfdom (URDF parsing)")
 find_package(Threads REQUIRED)
 
 # ---- Compiler flags ---------------------------------------------------------------------------
@@ -67,9 +71,24 @@ else()
     list(APPEND SRP_FAST_MATH -mavx2 -mfma -mf16c)
   endif()
 endif()
+# ---- Sanitizers and fuzzing (README "Hardening") ---------------------------------------------
+if(SRP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SRP_FUZZ=ON needs clang (libFuzzer): configure with -DCMAKE_C_COMPILER=clang "
+                        "-DCMAKE_CXX_COMPILER=clang++ (Debian packages clang, libclang-rt-14-dev)")
+  endif()
+  set(SRP_SANITIZE ON)
+endif()
 if(SRP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(SRP_TSAN)
+  if(SRP_SANITIZE)
+    message(FATAL_ERROR "SRP_TSAN=ON cannot be combined with SRP_SANITIZE or SRP_FUZZ (one sanitizer runtime)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # ---- The internal library (static, PIC): everything below the C boundary ---------------------
@@ -97,7 +116,7 @@ target_include_directories(srp_internal SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR} ${
 target_link_libraries(srp_internal
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs PkgConfig::OSMESA assimp::assimp
-          meshoptimizer::meshoptimizer fcl ${CHOLMOD_LIBRARY} ${OMPL_LIBRARIES} ${BULLET_LIBRARIES})
+          meshoptimizer::meshoptimizer fcl urdfdom::urdfdom_model ${CHOLMOD_LIBRARY} ${OMPL_LIBRARIES} ${BULLET_LIBRARIES})
 set_target_properties(srp_internal PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 # ---- libsrp.so: the C ABI --------------------------------------------------------------------
@@ -122,10 +141,49 @@ target_link_libraries(srp_cli PRIVATE srp_internal opencv_core opencv_imgproc op
 target_compile_options(srp_cli PRIVATE ${SRP_WARNINGS})
 target_compile_definitions(srp_cli PRIVATE SRP_DEMO_SCENE="${CMAKE_SOURCE_DIR}/data/demo_scene.json")
 
+# ---- Install (README "Bindings and install") --------------------------------------------------
+# libsrp.so (SONAME libsrp.so.0, with the libsrp.so dev symlink), include/srp/srp.h, the CMake package
+# (find_package(srp CONFIG) -> srp::srp) and srp.pc. libsrp.so links its dependencies privately and
+# the header is plain C, so neither the package nor srp.pc requires anything else.
+# tests/consumer/run_consumer.cmake installs into a scratch prefix and builds a C program against it.
 include(GNUInstallDirs)
-install(TARGETS srp LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+include(CMakePackageConfigHelpers)
+install(TARGETS srp EXPORT srpTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS srp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/srp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(SRP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/srp)
+install(EXPORT srpTargets NAMESPACE srp:: DESTINATION ${SRP_INSTALL_CMAKEDIR})
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/install/srpConfig.cmake @ONLY CONTENT [=[
+# libsrp @PROJECT_VERSION@: the imported target srp::srp (libsrp.so and include/srp/srp.h, plain C).
+include("${CMAKE_CURRENT_LIST_DIR}/srpTargets.cmake")
+]=])
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/install/srpConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)  # the SONAME follows the major version
+install(FILES ${CMAKE_BINARY_DIR}/install/srpConfig.cmake ${CMAKE_BINARY_DIR}/install/srpConfigVersion.cmake
+  DESTINATION ${SRP_INSTALL_CMAKEDIR})
+# srp.pc finds its prefix from its own location, so `cmake --install --prefix P` anywhere works.
+file(RELATIVE_PATH SRP_PC_UP "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+foreach(kind LIBDIR INCLUDEDIR)
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_${kind}}")
+    set(SRP_PC_${kind} "${CMAKE_INSTALL_${kind}}")
+  else()
+    set(SRP_PC_${kind} "\${prefix}/${CMAKE_INSTALL_${kind}}")
+  endif()
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/install/srp.pc @ONLY CONTENT [=[
+prefix=${pcfiledir}/@SRP_PC_UP@
+libdir=@SRP_PC_LIBDIR@
+includedir=@SRP_PC_INCLUDEDIR@
+
+Name: srp
+Description: Semantic Robot Programming with DIGEST perception (C ABI)
+Version: @PROJECT_VERSION@
+Libs: -L${libdir} -lsrp
+Cflags: -I${includedir}
+]=])
+install(FILES ${CMAKE_BINARY_DIR}/install/srp.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 if(SRP_BUILD_TESTS)
   enable_testing()
@@ -133,4 +191,20 @@ if(SRP_BUILD_TESTS)
 endif()
 if(SRP_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+# ---- Sanitizer build with clang, fuzz targets (README "Hardening") -----------------------------
+if((SRP_SANITIZE OR SRP_TSAN) AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # clang links its sanitizer runtimes statically into executables only, so a sanitized shared
+  # library has undefined __asan_*/__ubsan_*/__tsan_* references that the executable resolves:
+  # -Wl,--no-undefined cannot hold for libsrp.so in this build (it still does in every other).
+  get_target_property(srp_link_options srp LINK_OPTIONS)
+  list(REMOVE_ITEM srp_link_options -Wl,--no-undefined)
+  set_target_properties(srp PROPERTIES LINK_OPTIONS "${srp_link_options}")
+endif()
+if(SRP_FUZZ)
+  # Coverage instrumentation for everything a fuzzer reaches; the fuzzers link -fsanitize=fuzzer.
+  target_compile_options(srp_internal PRIVATE -fsanitize=fuzzer-no-link)
+  target_compile_options(srp PRIVATE -fsanitize=fuzzer-no-link)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -10,7 +10,7 @@
 #include "model/catalog.hpp"
 #include "model/tableware.hpp"
 #include "perceive/estimator.hpp"
-#include "perceive/random.hpp"
+#include "core/random.hpp"
 #include "perceive/synthetic_scene.hpp"
 
 #include <nlohmann/json.hpp>

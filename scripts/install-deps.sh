@@ -6,8 +6,10 @@ PACKAGES=(
   libeigen3-dev libopencv-dev libopencv-contrib-dev libosmesa6-dev libassimp-dev
   libfcl-dev libccd-dev libompl-dev libsuitesparse-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libmeshoptimizer-dev nlohmann-json3-dev libbullet-dev
+  libmeshoptimizer-dev nlohmann-json3-dev libbullet-dev liburdfdom-dev
   libgtest-dev googletest
+  clang libclang-rt-14-dev
+  python3-numpy python3-pytest python3-pip python3-setuptools python3-venv
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

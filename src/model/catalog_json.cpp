@@ -2,6 +2,7 @@
 // with its JSON path so that a bad file says exactly where it is wrong; all metadata is parsed
 // before any mesh is loaded so cheap mistakes are reported first.
 #include "core/error.hpp"
+#include "core/json_reader.hpp"
 #include "model/catalog.hpp"
 
 #include <nlohmann/json.hpp>
@@ -18,78 +19,7 @@ namespace srp {
 namespace {
 
 using nlohmann::json;
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-// Field access that names `file: path` in every error.
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void error(const std::string& path, const std::string& message,
-                          srp_status code = SRP_E_FORMAT) const {
-    fail(code, file_ + ": " + path + ": " + message);
-  }
-
-  void expect(const json& j, json::value_t type, const char* type_name, const std::string& path) const {
-    const bool ok = type == json::value_t::number_float ? j.is_number() : j.type() == type;
-    if (!ok) error(path, std::string("expected ") + type_name + " (got " + j.type_name() + ")");
-  }
-
-  void only_keys(const json& j, std::initializer_list<const char*> allowed, const std::string& path) const {
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      if (it.key() == "comment") continue;
-      bool known = false;
-      for (const char* a : allowed) known |= it.key() == a;
-      if (!known) error(path, "unknown field '" + it.key() + "'");
-    }
-  }
-
-  double number(const json& j, const std::string& path) const {
-    expect(j, json::value_t::number_float, "a number", path);
-    const double v = j.get<double>();
-    if (!std::isfinite(v)) error(path, "must be finite");
-    return v;
-  }
-
-  std::string string(const json& j, const std::string& path) const {
-    expect(j, json::value_t::string, "a string", path);
-    return j.get<std::string>();
-  }
-
-  template <int N>
-  Eigen::Matrix<double, N, 1> vec(const json& j, const std::string& path) const {
-    expect(j, json::value_t::array, "an array", path);
-    if (j.size() != size_t(N)) error(path, "expected " + std::to_string(N) + " numbers (got " + std::to_string(j.size()) + ")");
-    Eigen::Matrix<double, N, 1> v;
-    for (int i = 0; i < N; ++i) v[i] = number(j[size_t(i)], path + "[" + std::to_string(i) + "]");
-    return v;
-  }
-
-  Pose pose(const json& j, const std::string& path) const {
-    expect(j, json::value_t::object, "an object {\"p\": [x, y, z], \"q\": [w, x, y, z]}", path);
-    only_keys(j, {"p", "q"}, path);
-    if (!j.contains("p")) error(path, "missing field 'p'");
-    if (!j.contains("q")) error(path, "missing field 'q'");
-    const Eigen::Vector3d p = vec<3>(j["p"], path + ".p");
-    const Eigen::Vector4d q = vec<4>(j["q"], path + ".q");
-    const double n = q.norm();
-    if (n <= 1e-6) error(path + ".q", "quaternion norm " + num(n) + " is too small (<= 1e-6)");
-    Pose pose = Pose::Identity();
-    pose.linear() = Eigen::Quaterniond(q[0] / n, q[1] / n, q[2] / n, q[3] / n).toRotationMatrix();
-    pose.translation() = p;
-    return pose;
-  }
-
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
+using Reader = srp::JsonReader;
 
 void parse_symmetry(const Reader& rd, const json& j, double unit_scale, const std::string& path, ObjectModel& o) {
   const char* expected = "expected \"none\", {\"continuous_axis\": [x, y, z]} or {\"discrete\": [[16 numbers], ...]}";
@@ -133,7 +63,7 @@ ProximityRegion parse_proximity(const Reader& rd, const json& j, const std::stri
   if (!j.contains("size")) rd.error(path, "missing field 'size'");
   region.size = rd.vec<3>(j["size"], path + ".size");
   for (int i = 0; i < 3; ++i)
-    if (region.size[i] <= 0) rd.error(path + ".size[" + std::to_string(i) + "]", "must be > 0 (got " + num(region.size[i]) + ")");
+    if (region.size[i] <= 0) rd.error(path + ".size[" + std::to_string(i) + "]", "must be > 0 (got " + format_number(region.size[i]) + ")");
   if (j.contains("pose")) region.object_from_region = rd.pose(j["pose"], path + ".pose");
   return region;
 }
@@ -160,7 +90,7 @@ std::string parse_object(const Reader& rd, const json& j, const std::string& pat
 
   if (j.contains("unit_scale")) {
     o.unit_scale = rd.number(j["unit_scale"], path + ".unit_scale");
-    if (o.unit_scale <= 0) rd.error(path + ".unit_scale", "must be > 0 (got " + num(o.unit_scale) + ")");
+    if (o.unit_scale <= 0) rd.error(path + ".unit_scale", "must be > 0 (got " + format_number(o.unit_scale) + ")");
   }
   if (j.contains("symmetry")) parse_symmetry(rd, j["symmetry"], o.unit_scale, path + ".symmetry", o);
   if (j.contains("support")) {
@@ -199,6 +129,8 @@ Catalog load_catalog_json(const std::string& json_path, const CatalogOptions& op
     root = json::parse(text.str());
   } catch (const json::parse_error& e) {
     fail(SRP_E_FORMAT, json_path + ": malformed JSON at byte " + std::to_string(e.byte) + ": " + e.what());
+  } catch (const json::exception& e) {  // out_of_range: a number such as 1e999 overflows a double
+    fail(SRP_E_FORMAT, json_path + ": malformed JSON: " + e.what());
   }
 
   const Reader rd(json_path);

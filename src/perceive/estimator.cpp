@@ -7,7 +7,7 @@
 #include "model/catalog.hpp"
 #include "perceive/likelihood.hpp"
 #include "perceive/particle_filter.hpp"
-#include "perceive/random.hpp"
+#include "core/random.hpp"
 #include "perceive/table_plane.hpp"
 
 #include <chrono>

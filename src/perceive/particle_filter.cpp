@@ -4,7 +4,7 @@
 #include "core/error.hpp"
 #include "core/thread_pool.hpp"
 #include "model/catalog.hpp"
-#include "perceive/random.hpp"
+#include "core/random.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 
 #include "core/error.hpp"
 #include "model/catalog.hpp"
-#include "perceive/random.hpp"
+#include "core/random.hpp"
 #include "render/cpu_rasterizer.hpp"
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 #include "perceive/table_plane.hpp"
 
 #include "core/error.hpp"
-#include "perceive/random.hpp"
+#include "core/random.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <string>

@@ -1,28 +1,18 @@
 // FCL BVH construction and distance queries.
 #include "scene/contact.hpp"
 
+#include "model/mesh_bvh.hpp"
+
 #include <fcl/fcl.h>
 
 namespace srp::scene {
 
 struct ContactChecker::Impl {
-  std::map<std::pair<const ObjectModel*, int>, std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>>> models;
+  std::map<std::pair<const ObjectModel*, int>, std::shared_ptr<MeshBvh>> models;
 
-  std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> model(const ObjectModel& m, int lod) {
+  std::shared_ptr<MeshBvh> model(const ObjectModel& m, int lod) {
     auto& slot = models[{&m, lod}];
-    if (slot) return slot;
-    const Mesh& mesh = m.mesh_at_lod(lod);
-    std::vector<fcl::Vector3d> v;
-    v.reserve(mesh.vertices.size());
-    for (const auto& p : mesh.vertices) v.push_back(p.cast<double>());
-    std::vector<fcl::Triangle> t;
-    t.reserve(mesh.triangles.size());
-    for (const auto& tri : mesh.triangles) t.emplace_back(tri[0], tri[1], tri[2]);
-    auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-    bvh->beginModel(int(t.size()), int(v.size()));
-    bvh->addSubModel(v, t);
-    bvh->endModel();
-    slot = bvh;
+    if (!slot) slot = build_mesh_bvh(m.mesh_at_lod(lod));
     return slot;
   }
 };

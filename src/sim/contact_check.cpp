@@ -1,9 +1,10 @@
 // FCL checks of settled scenes (see contact_check.hpp). One BVH per model, built on first use.
 #include "sim/contact_check.hpp"
 
+#include "model/mesh_bvh.hpp"
+
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
-#include <fcl/geometry/bvh/BVH_model.h>
 
 #include <algorithm>
 #include <limits>
@@ -19,30 +20,12 @@ double lowest_point(const ObjectModel& model, const Pose& table_from_object) {
 }
 
 struct ContactChecker::Impl {
-  using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
-  std::map<const ObjectModel*, std::shared_ptr<Bvh>> models;
+  std::map<const ObjectModel*, std::shared_ptr<MeshBvh>> models;
 
-  std::shared_ptr<Bvh> bvh(const ObjectModel& m) {
-    auto it = models.find(&m);
-    if (it != models.end()) return it->second;
-    auto model = std::make_shared<Bvh>();
-    std::vector<fcl::Vector3d> v;
-    std::vector<fcl::Triangle> t;
-    v.reserve(m.mesh.vertices.size());
-    for (const auto& p : m.mesh.vertices) v.emplace_back(p.cast<double>());
-    for (const auto& f : m.mesh.triangles) t.emplace_back(f[0], f[1], f[2]);
-    model->beginModel();
-    model->addSubModel(v, t);
-    model->endModel();
-    models.emplace(&m, model);
-    return model;
-  }
-
-  static fcl::Transform3d tf(const Pose& p) {
-    fcl::Transform3d t = fcl::Transform3d::Identity();
-    t.linear() = p.linear();
-    t.translation() = p.translation();
-    return t;
+  std::shared_ptr<MeshBvh> bvh(const ObjectModel& m) {
+    auto& slot = models[&m];
+    if (!slot) slot = build_mesh_bvh(m.mesh);
+    return slot;
   }
 };
 
@@ -58,9 +41,9 @@ PenetrationReport ContactChecker::max_penetration(const std::vector<const Object
     if (depth > report.max_depth) report = {depth, int(i), -1};
   }
   for (size_t i = 0; i < n; ++i) {
-    fcl::CollisionObjectd a(impl_->bvh(*models[i]), Impl::tf(poses[i]));
+    fcl::CollisionObjectd a(impl_->bvh(*models[i]), to_fcl(poses[i]));
     for (size_t j = i + 1; j < n; ++j) {
-      fcl::CollisionObjectd b(impl_->bvh(*models[j]), Impl::tf(poses[j]));
+      fcl::CollisionObjectd b(impl_->bvh(*models[j]), to_fcl(poses[j]));
       fcl::CollisionRequestd request(100000, true);
       fcl::CollisionResultd result;
       fcl::collide(&a, &b, request, result);
@@ -74,8 +57,8 @@ PenetrationReport ContactChecker::max_penetration(const std::vector<const Object
 }
 
 double ContactChecker::distance(const ObjectModel& a, const Pose& pa, const ObjectModel& b, const Pose& pb) {
-  fcl::CollisionObjectd oa(impl_->bvh(a), Impl::tf(pa));
-  fcl::CollisionObjectd ob(impl_->bvh(b), Impl::tf(pb));
+  fcl::CollisionObjectd oa(impl_->bvh(a), to_fcl(pa));
+  fcl::CollisionObjectd ob(impl_->bvh(b), to_fcl(pb));
   fcl::DistanceRequestd request;
   fcl::DistanceResultd result;
   fcl::distance(&oa, &ob, request, result);

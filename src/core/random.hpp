@@ -1,4 +1,4 @@
-// Counter-based random streams for perception: every random draw is derived from (seed, a key
+// Counter-based random streams (perception, motion planning): every random draw is derived from (seed, a key
 // naming what is being sampled, an index), never from a shared generator, so that results do not
 // depend on how work is split over threads.
 #pragma once
