@@ -300,3 +300,68 @@ TEST(Trajectory, RespectsVelocityAndAccelerationLimitsRestToRest) {
   EXPECT_NEAR(t1.duration(), 2 * std::sqrt(0.5), 0.02);
   EXPECT_NEAR(t1.position_at(t1.duration() / 2)[0], 0.5, 0.02);
 }
+
+// ---- pick and place on the bundled tray scenes ---------------------------------------------------
+
+#include "io/scene_json.hpp"
+#include "motion/manipulation.hpp"
+#include "scene/rearrange.hpp"
+
+TEST(Manipulation, PlansTheTrayTaskWithCollisionFreeTrajectoriesAndRelationsThatHold) {
+  const RobotModel& m = fetch();
+  const Catalog catalog = make_tableware();
+  const Scene init = read_scene_json(std::string(SRP_SOURCE_DIR) + "/data/tray_init.json").scene;
+  const Scene goal = read_scene_json(std::string(SRP_SOURCE_DIR) + "/data/tray_goal.json").scene;
+  const scene::RearrangePlan task = scene::plan_rearrangement(catalog, init, &goal, nullptr, {});
+  ASSERT_FALSE(task.steps.empty());
+  ManipulationOptions options;
+  const ManipulationPlan plan = plan_manipulation(m, catalog, init, &goal, task.steps, options);
+  ASSERT_EQ(plan.actions.size(), task.steps.size());
+  // Every goal relation holds in the final scene's graph.
+  const scene::SceneGraph final_graph = scene::build_scene_graph(catalog, plan.final_scene);
+  const scene::SceneGraph goal_graph = scene::build_scene_graph(catalog, goal);
+  for (size_t i = 0; i < goal.objects.size(); ++i) {
+    const int id = goal.objects[i].object_id;
+    int fi = -1;
+    for (size_t k = 0; k < plan.final_scene.objects.size(); ++k)
+      if (plan.final_scene.objects[k].object_id == id) fi = int(k);
+    ASSERT_GE(fi, 0);
+    const int want = goal_graph.supporter_of(goal_graph.node_of_instance(int(i)));
+    const int got = final_graph.supporter_of(final_graph.node_of_instance(fi));
+    const int want_id = want <= 0 ? 0 : goal_graph.nodes[size_t(want)].object_id;
+    const int got_id = got <= 0 ? 0 : final_graph.nodes[size_t(got)].object_id;
+    EXPECT_EQ(got_id, want_id) << "object " << id;
+  }
+  // Re-check every trajectory against a fresh world replaying the plan at 5 mm / 0.005 rad.
+  ManipulationPlanner replay(m, catalog, init, options);
+  CollisionWorld& world = replay.world();
+  size_t checked = 0;
+  for (const ActionMotion& a : plan.actions) {
+    for (const MotionSegment& s : a.segments) {
+      if (s.kind == MotionSegment::Kind::Transit || s.kind == MotionSegment::Kind::Home) EXPECT_TRUE(s.touch.empty());
+      world.set_allowed_touch(s.touch);
+      for (size_t i = 1; i < s.trajectory.size(); ++i) {
+        const JointPath seg = densify_path({s.trajectory.positions[i - 1], s.trajectory.positions[i]}, 0.005);
+        for (const auto& q : seg) {
+          CollisionWorld::Contact c;
+          ASSERT_FALSE(world.in_collision(q, m.max_opening, &c)) << segment_kind_name(s.kind) << ": " << c.first << " vs " << c.second;
+          ++checked;
+        }
+      }
+      const LimitUsage u = limit_usage(s.trajectory, m.velocity_limits(), m.acceleration_limits);
+      EXPECT_LE(u.velocity, 1.0 + 1e-6);
+      EXPECT_LE(u.acceleration, 1.05);
+      // The gripper closes on the object after the approach and opens after the descent.
+      if (s.gripper_after == MotionSegment::Gripper::Close) world.attach(a.instance, a.object_from_tcp.inverse());
+      if (s.gripper_after == MotionSegment::Gripper::Open) {
+        world.detach();
+        world.set_object_pose(a.instance, a.table_from_object);
+      }
+    }
+    // Segments join: each starts where the previous ended.
+    for (size_t k = 1; k < a.segments.size(); ++k)
+      EXPECT_LT((a.segments[k].trajectory.positions.front() - a.segments[k - 1].trajectory.positions.back()).norm(), 1e-9);
+  }
+  EXPECT_GT(checked, 100u);
+  ASSERT_TRUE(plan.home.has_value());
+}

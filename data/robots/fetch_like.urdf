@@ -124,7 +124,7 @@
     <limit lower="0" upper="0.05" effort="60" velocity="0.05"/>
   </joint>
   <link name="r_gripper_finger_link">
-    <collision><origin xyz="-0.005 0.006 0"/><geometry><box size="0.06 0.012 0.025"/></geometry></collision>
+    <collision><origin xyz="-0.01 0.006 0"/><geometry><box size="0.04 0.012 0.025"/></geometry></collision>
   </link>
   <joint name="l_gripper_finger_joint" type="prismatic">
     <parent link="gripper_link"/><child link="l_gripper_finger_link"/>
@@ -132,6 +132,6 @@
     <limit lower="0" upper="0.05" effort="60" velocity="0.05"/>
   </joint>
   <link name="l_gripper_finger_link">
-    <collision><origin xyz="-0.005 -0.006 0"/><geometry><box size="0.06 0.012 0.025"/></geometry></collision>
+    <collision><origin xyz="-0.01 -0.006 0"/><geometry><box size="0.04 0.012 0.025"/></geometry></collision>
   </link>
 </robot>

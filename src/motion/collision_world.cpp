@@ -203,4 +203,12 @@ bool CollisionWorld::object_in_collision(const ObjectModel& model, const Pose& t
   return false;
 }
 
+bool CollisionWorld::object_hits(const ObjectModel& model, const Pose& table_from_object, int other, int lod) {
+  Impl& w = *impl_;
+  Object probe(w.bvh(model, lod));
+  Impl::place(probe, table_from_object);
+  if (other == kTable) return w.table && collide(probe, *w.table);
+  return collide(probe, *w.objects.at(size_t(other)).object);
+}
+
 }  // namespace srp::motion

@@ -61,6 +61,8 @@ class CollisionWorld {
   // other than those in `ignore`.
   bool object_in_collision(const ObjectModel& model, const Pose& table_from_object, const std::vector<int>& ignore,
                            int lod = 1);
+  // True when an object at a pose overlaps `other` (an object index or kTable) alone.
+  bool object_hits(const ObjectModel& model, const Pose& table_from_object, int other, int lod = 1);
 
  private:
   struct Impl;

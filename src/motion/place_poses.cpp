@@ -1,0 +1,104 @@
+#include "motion/place_poses.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace srp::motion {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double lowest_z(const ObjectModel& model, const Eigen::Matrix3d& rotation) {
+  double z = std::numeric_limits<double>::infinity();
+  for (const auto& v : model.mesh_at_lod(1).vertices) z = std::min(z, rotation.row(2).dot(v.cast<double>()));
+  return z;
+}
+
+Pose at_height(Pose p, double z) {
+  p.translation().z() = z;
+  return p;
+}
+
+double highest_z(const ObjectModel& model, const Pose& pose) {
+  double z = -std::numeric_limits<double>::infinity();
+  for (const auto& v : model.mesh_at_lod(1).vertices) z = std::max(z, (pose * v.cast<double>()).z());
+  return z;
+}
+
+}  // namespace
+
+std::vector<Pose> place_candidates(CollisionWorld& world, int object, const PlaceTarget& target,
+                                   const std::optional<Pose>& preferred, int max_candidates) {
+  const ObjectModel& model = world.object_model(object);
+  const Pose current = world.object_pose(object);
+  const Eigen::Vector3d size = model.bbox.sizes();
+  const double child_radius = 0.5 * std::max(size.x(), size.y());
+  // The target region: a centre and the radii of the rings sampled around it.
+  Eigen::Vector2d centre = current.translation().head<2>();
+  std::vector<double> radii;
+  auto rings = [&](double radius) {
+    radius = std::max(0.0, radius);
+    for (double f : {0.0, 0.25, 0.5, 0.75, 1.0})
+      if (f == 0.0 || radius > 1e-3) radii.push_back(f * radius);
+  };
+  if (target.near_parent >= 0) {
+    const ObjectModel& parent = world.object_model(target.near_parent);
+    const Pose tp = world.object_pose(target.near_parent);
+    if (parent.proximity) {
+      centre = (tp * parent.proximity->object_from_region).translation().head<2>();
+      const Eigen::Vector3d& s = parent.proximity->size;
+      rings(parent.proximity->shape == ProximityRegion::Shape::Cylinder ? s.x() * 0.8 : 0.4 * std::min(s.x(), s.y()));
+    } else {
+      // "near" by distance: a ring just outside the parent's footprint.
+      centre = (tp * parent.bbox.center()).head<2>();
+      const double r = 0.5 * std::max(parent.bbox.sizes().x(), parent.bbox.sizes().y()) + child_radius + 0.02;
+      radii = {r, 1.1 * r};
+    }
+  } else if (target.supporter >= 0) {
+    const ObjectModel& s = world.object_model(target.supporter);
+    const Pose ts = world.object_pose(target.supporter);
+    centre = (ts * s.bbox.center()).head<2>();
+    rings(0.5 * std::min(s.bbox.sizes().x(), s.bbox.sizes().y()) - child_radius);
+  } else {
+    rings(0.25);
+  }
+  std::vector<Pose> out;
+  if (preferred) out.push_back(*preferred);
+  const double yaws[4] = {0.0, kPi / 2, -kPi / 2, kPi};
+  for (double r : radii) {
+    const int directions = r < 1e-9 ? 1 : 8;
+    for (int d = 0; d < directions && int(out.size()) < max_candidates; ++d) {
+      const double a = 2 * kPi * d / directions;
+      const Eigen::Vector2d xy = centre + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+      for (double yaw : yaws) {
+        if (int(out.size()) >= max_candidates) break;
+        Pose p = Pose::Identity();
+        p.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * current.linear();
+        // xy is where the object's box centre goes.
+        const Eigen::Vector3d offset = p.linear() * model.bbox.center();
+        p.translation() = Eigen::Vector3d(xy.x() - offset.x(), xy.y() - offset.y(), current.translation().z());
+        out.push_back(p);
+      }
+    }
+  }
+  return out;
+}
+
+std::optional<Pose> drop_onto_support(CollisionWorld& world, const ObjectModel& model, const Pose& candidate, int supporter) {
+  const double on_table = -lowest_z(model, candidate.linear()) + 0.0005;
+  if (supporter < 0) return at_height(candidate, on_table);
+  const ObjectModel& s = world.object_model(supporter);
+  double hi = highest_z(s, world.object_pose(supporter)) + on_table + 0.002;
+  if (world.object_hits(model, at_height(candidate, hi), supporter)) return std::nullopt;
+  double lo = on_table;
+  if (!world.object_hits(model, at_height(candidate, lo), supporter)) return std::nullopt;  // misses the supporter
+  while (hi - lo > 0.0005) {
+    const double mid = 0.5 * (lo + hi);
+    (world.object_hits(model, at_height(candidate, mid), supporter) ? lo : hi) = mid;
+  }
+  return at_height(candidate, hi);
+}
+
+}  // namespace srp::motion

@@ -1,0 +1,34 @@
+// Where to put a held object so that the action's relation holds: candidate resting poses on the
+// table, on a supporter's top or inside a container, optionally inside a near-parent's proximity
+// region. Preference order (documented): (1) the pose the goal scene shows relative to the target
+// (the user's demonstration), (2) positions from the centre of the target region outwards (rings at
+// 0, 1/4, 1/2, 3/4 and all of its radius, eight directions each), each with the object's current
+// yaw first and then turned by 90, -90 and 180 degrees. The object keeps the tilt it has now
+// (resting on the same face). Heights come from dropping the object onto its support (bisection
+// against the supporter's mesh with FCL); callers then check collisions, the relation (scene graph)
+// and reachability, and the first feasible candidate wins.
+#pragma once
+
+#include "motion/collision_world.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace srp::motion {
+
+struct PlaceTarget {
+  int supporter = -1;    // world object index; -1 = the table
+  bool inside = false;   // "in" a container (else "on")
+  int near_parent = -1;  // world object index whose "near" region must hold the object; -1 = none
+};
+
+// Candidate poses (x, y, yaw applied to the object's current orientation; z not yet resolved).
+std::vector<Pose> place_candidates(CollisionWorld& world, int object, const PlaceTarget& target,
+                                   const std::optional<Pose>& preferred, int max_candidates);
+
+// The candidate lowered onto its support: the lowest height (to 0.5 mm) at which it does not
+// overlap the supporter (or the table). nullopt when it overlaps the supporter even from above.
+std::optional<Pose> drop_onto_support(CollisionWorld& world, const ObjectModel& model, const Pose& candidate,
+                                      int supporter);
+
+}  // namespace srp::motion
