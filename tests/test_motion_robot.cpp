@@ -305,6 +305,7 @@ TEST(Trajectory, RespectsVelocityAndAccelerationLimitsRestToRest) {
 
 #include "io/scene_json.hpp"
 #include "motion/manipulation.hpp"
+#include "motion/task_and_motion.hpp"
 #include "scene/rearrange.hpp"
 
 TEST(Manipulation, PlansTheTrayTaskWithCollisionFreeTrajectoriesAndRelationsThatHold) {
@@ -312,11 +313,17 @@ TEST(Manipulation, PlansTheTrayTaskWithCollisionFreeTrajectoriesAndRelationsThat
   const Catalog catalog = make_tableware();
   const Scene init = read_scene_json(std::string(SRP_SOURCE_DIR) + "/data/tray_init.json").scene;
   const Scene goal = read_scene_json(std::string(SRP_SOURCE_DIR) + "/data/tray_goal.json").scene;
-  const scene::RearrangePlan task = scene::plan_rearrangement(catalog, init, &goal, nullptr, {});
-  ASSERT_FALSE(task.steps.empty());
+  const TaskPlanner task_planner = [&](const Scene& from, const std::vector<std::string>& forbidden) {
+    scene::RearrangeOptions o;
+    o.search.forbidden_first = forbidden;
+    return scene::plan_rearrangement(catalog, from, &goal, nullptr, o);
+  };
   ManipulationOptions options;
-  const ManipulationPlan plan = plan_manipulation(m, catalog, init, &goal, task.steps, options);
-  ASSERT_EQ(plan.actions.size(), task.steps.size());
+  const TaskMotionPlan tmp = plan_task_and_motion(m, catalog, init, &goal, task_planner, options);
+  ASSERT_FALSE(tmp.steps.empty());
+  EXPECT_EQ(tmp.replans, 0);
+  const ManipulationPlan& plan = tmp.motion;
+  ASSERT_EQ(plan.actions.size(), tmp.steps.size());
   // Every goal relation holds in the final scene's graph.
   const scene::SceneGraph final_graph = scene::build_scene_graph(catalog, plan.final_scene);
   const scene::SceneGraph goal_graph = scene::build_scene_graph(catalog, goal);
@@ -364,4 +371,19 @@ TEST(Manipulation, PlansTheTrayTaskWithCollisionFreeTrajectoriesAndRelationsThat
   }
   EXPECT_GT(checked, 100u);
   ASSERT_TRUE(plan.home.has_value());
+}
+
+TEST(TaskReplanning, AForbiddenFirstActionGivesAnotherOrder) {
+  const Catalog catalog = make_tableware();
+  const Scene init = read_scene_json(std::string(SRP_SOURCE_DIR) + "/data/tray_init.json").scene;
+  const Scene goal = read_scene_json(std::string(SRP_SOURCE_DIR) + "/data/tray_goal.json").scene;
+  const scene::RearrangePlan a = scene::plan_rearrangement(catalog, init, &goal, nullptr, {});
+  ASSERT_GE(a.steps.size(), 2u);
+  scene::RearrangeOptions o;
+  o.search.forbidden_first = {step_text(a.steps[0])};
+  const scene::RearrangePlan b = scene::plan_rearrangement(catalog, init, &goal, nullptr, o);
+  ASSERT_FALSE(b.steps.empty());
+  EXPECT_NE(step_text(b.steps[0]), step_text(a.steps[0]));
+  // The forbidden action may still come later: only the first position is excluded.
+  EXPECT_GE(b.steps.size(), a.steps.size());
 }

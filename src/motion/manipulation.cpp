@@ -171,6 +171,23 @@ ManipulationPlanner::ManipulationPlanner(const RobotModel& robot, const Catalog&
 
 ManipulationPlanner::~ManipulationPlanner() = default;
 
+ManipulationPlanner::State ManipulationPlanner::state() const {
+  State s;
+  s.q = impl_->q;
+  s.held = impl_->world.attached();
+  if (s.held >= 0) s.tcp_from_held = impl_->table_tcp(impl_->q).inverse() * impl_->world.object_pose(s.held);
+  for (int i = 0; i < impl_->world.object_count(); ++i) s.poses.push_back(impl_->world.object_pose(i));
+  return s;
+}
+
+void ManipulationPlanner::restore(const State& s) {
+  impl_->q = s.q;
+  impl_->world.detach();
+  for (size_t i = 0; i < s.poses.size(); ++i) impl_->world.set_object_pose(int(i), s.poses[i]);
+  if (s.held >= 0) impl_->world.attach(s.held, s.tcp_from_held);
+  impl_->world.set_allowed_touch({});
+}
+
 const Eigen::VectorXd& ManipulationPlanner::configuration() const { return impl_->q; }
 int ManipulationPlanner::held() const { return impl_->world.attached(); }
 Scene ManipulationPlanner::current_scene() const { return impl_->scene_now(); }
@@ -346,22 +363,6 @@ MotionSegment ManipulationPlanner::plan_home() {
   if (!s) fail(SRP_E_NO_SOLUTION, "motion planning: no path back to the home configuration");
   w.q = w.robot.home;
   return std::move(*s);
-}
-
-ManipulationPlan plan_manipulation(const RobotModel& robot, const Catalog& catalog, const Scene& initial, const Scene* goal,
-                                   const std::vector<scene::PlanStep>& steps, const ManipulationOptions& options) {
-  ManipulationPlanner planner(robot, catalog, initial, options);
-  ManipulationPlan plan;
-  for (size_t k = 0; k < steps.size(); ++k) {
-    try {
-      plan.actions.push_back(planner.plan_step(steps[k], goal));
-    } catch (const Error& e) {
-      fail(e.code(), "step " + std::to_string(k + 1) + " (" + steps[k].action + "): " + e.what());
-    }
-  }
-  if (options.return_home) plan.home = planner.plan_home();
-  plan.final_scene = planner.current_scene();
-  return plan;
 }
 
 }  // namespace srp::motion

@@ -76,6 +76,16 @@ class ManipulationPlanner {
   ActionMotion plan_step(const scene::PlanStep& step, const Scene* goal);
   MotionSegment plan_home();
 
+  // The planning state (arm, held object, object poses), to roll back after a failed action.
+  struct State {
+    Eigen::VectorXd q;
+    int held = -1;
+    Pose tcp_from_held = Pose::Identity();
+    std::vector<Pose> poses;
+  };
+  State state() const;
+  void restore(const State& state);
+
   const Eigen::VectorXd& configuration() const;
   int held() const;  // scene object index, -1 when the hand is empty
   // The scene as it will be after the planned actions (table frame: camera_from_table = identity
@@ -88,14 +98,11 @@ class ManipulationPlanner {
   std::unique_ptr<Impl> impl_;
 };
 
+// Motion for a whole task plan (built by task_and_motion.hpp).
 struct ManipulationPlan {
   std::vector<ActionMotion> actions;
   std::optional<MotionSegment> home;
   Scene final_scene;
 };
-
-// Motions for every step in order. Throws SRP_E_NO_SOLUTION naming the step that failed.
-ManipulationPlan plan_manipulation(const RobotModel& robot, const Catalog& catalog, const Scene& initial, const Scene* goal,
-                                   const std::vector<scene::PlanStep>& steps, const ManipulationOptions& options);
 
 }  // namespace srp::motion

@@ -168,6 +168,17 @@ SearchResult search(const GroundTask& task, const SearchOptions& options) {
   store.insert(init.data(), -1, -1);
   if (is_goal(init.data())) return finish(SearchStatus::Solved, 0);
   std::vector<int> applicable;
+  std::vector<char> forbidden_at_root(task.actions.size(), 0);
+  for (size_t a = 0; a < task.actions.size() && !options.forbidden_first.empty(); ++a)
+    for (const auto& text : options.forbidden_first)
+      if (task.action_name(task.actions[a]) == text) forbidden_at_root[a] = 1;
+  // The applicable actions of state `id`, without the forbidden first actions at the root.
+  auto expand = [&](int id) {
+    succ.applicable(store.state(id), words, applicable);
+    if (id == 0 && !options.forbidden_first.empty())
+      applicable.erase(std::remove_if(applicable.begin(), applicable.end(), [&](int a) { return forbidden_at_root[size_t(a)] != 0; }),
+                       applicable.end());
+  };
 
   if (options.planner == Planner::BFS) {
     // Goal test at generation: the first goal state generated lies at the smallest depth.
@@ -177,7 +188,7 @@ SearchResult search(const GroundTask& task, const SearchOptions& options) {
       open.pop_front();
       ++r.expanded;
       if ((r.expanded & 255) == 0 && out_of_time()) return finish(SearchStatus::TimeLimit, -1);
-      succ.applicable(store.state(id), words, applicable);
+      expand(id);
       for (int a : applicable) {
         apply(task.actions[size_t(a)], store.state(id), next.data(), words);
         const auto [nid, fresh] = store.insert(next.data(), id, a);
@@ -219,7 +230,7 @@ SearchResult search(const GroundTask& task, const SearchOptions& options) {
     closed[size_t(e.id)] = 1;
     ++r.expanded;
     if ((r.expanded & 63) == 0 && out_of_time()) return finish(SearchStatus::TimeLimit, -1);
-    succ.applicable(store.state(e.id), words, applicable);
+    expand(e.id);
     for (int a : applicable) {
       apply(task.actions[size_t(a)], store.state(e.id), next.data(), words);
       const int g = e.g + 1;

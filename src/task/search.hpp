@@ -6,6 +6,7 @@
 #include "task/grounding.hpp"
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace srp::task {
@@ -16,6 +17,9 @@ struct SearchOptions {
   Planner planner = Planner::AStar;
   size_t max_nodes = 500000;  // distinct states stored (generated); 0 = no limit
   double time_limit_s = 30;   // <= 0: no limit
+  // Ground actions (GroundTask::action_name text, e.g. "(pick-from-table mug n0)") that may not be
+  // the plan's first action: task-level replanning after a motion failure ("try another order").
+  std::vector<std::string> forbidden_first;
 };
 
 enum class SearchStatus {
