@@ -1,5 +1,6 @@
 // PDDL domains and task-level planning (srp_plan) through the C ABI.
 #include "capi/capi_graph.hpp"
+#include "capi/capi_motion.hpp"
 #include "capi/guard.hpp"
 #include "capi/handles.hpp"
 #include "task/default_domain.hpp"
@@ -116,6 +117,40 @@ srp_plan_action classify(const scene::RearrangePlan& plan, const scene::PlanStep
   return a;
 }
 
+// plan_rearrangement's pipeline, except that the declared near pairs apply to the goal scene
+// only: they say what the demonstration means, not what the initial scene already holds (and in
+// the goal graph they win over a geometric near parent, one parent per child).
+scene::RearrangePlan task_plan(const Catalog& catalog, const Scene& initial, const Scene& goal, const task::Domain& d,
+                               const scene::RearrangeOptions& o, const std::vector<std::pair<int, int>>& goal_near_pairs,
+                               const std::vector<std::string>& forbidden_first) {
+  scene::RearrangePlan plan;
+  plan.init_graph = scene::build_scene_graph(catalog, initial, o.graph);
+  scene::SceneGraphOptions goal_graph_options = o.graph;
+  goal_graph_options.near.declared.insert(goal_graph_options.near.declared.end(), goal_near_pairs.begin(), goal_near_pairs.end());
+  plan.goal_graph = scene::build_scene_graph(catalog, goal, goal_graph_options);
+  scene::ProblemOptions po = o.problem;
+  po.near = o.graph.near;
+  plan.problem = scene::make_rearrange_problem(catalog, plan.init_graph, &plan.goal_graph, po);
+  // A declared pair whose objects are not both in the goal scene is a goal over unknown objects.
+  for (const auto& [parent, child] : goal_near_pairs) {
+    bool found = false;
+    for (const auto& e : plan.goal_graph.edges)
+      if (e.relation == scene::Relation::InRegion) {
+        const auto& v = plan.goal_graph.nodes[size_t(e.from)];
+        found = found || (plan.goal_graph.nodes[size_t(v.parent)].object_id == parent &&
+                          plan.goal_graph.nodes[size_t(e.to)].object_id == child);
+      }
+    if (!found)
+      fail(catalog.find(parent) && catalog.find(child) ? SRP_E_NO_SOLUTION : SRP_E_NOT_FOUND,
+           "options->goal_near_pairs: (" + std::to_string(parent) + ", " + std::to_string(child) +
+               ") is not a near pair of the goal scene (both objects must be in it, neither on or in the other)");
+  }
+  task::SearchOptions search = o.search;
+  search.forbidden_first = forbidden_first;
+  scene::solve_problem(d, plan, search);
+  return plan;
+}
+
 void fill_steps(srp_task_plan& h, const Scene& initial, const task::Domain& domain) {
   std::map<int, int> index_of_id;
   for (size_t i = 0; i < initial.objects.size(); ++i) index_of_id.emplace(initial.objects[i].object_id, int(i));
@@ -188,6 +223,7 @@ SRP_API void srp_plan_options_init(srp_plan_options* options) {
   options->graph = nullptr;
   options->goal_near_pairs = nullptr;
   options->num_goal_near_pairs = 0;
+  srp::capi::motion_options_init(*options);
 }
 
 SRP_API srp_status srp_plan(const srp_catalog* catalog, const srp_scene* initial, const srp_scene* goal,
@@ -202,33 +238,20 @@ SRP_API srp_status srp_plan(const srp_catalog* catalog, const srp_scene* initial
     const srp::scene::RearrangeOptions o = srp::capi::plan_options_from_c(options, goal_near_pairs);
     const srp::task::Domain& d = domain ? domain->domain : srp::task::default_domain();
     auto handle = std::make_unique<srp_task_plan>();
-    // plan_rearrangement's pipeline, except that the declared near pairs apply to the goal scene
-    // only: they say what the demonstration means, not what the initial scene already holds (and
-    // in the goal graph they win over a geometric near parent, one parent per child).
-    srp::scene::RearrangePlan& plan = handle->plan;
-    plan.init_graph = srp::scene::build_scene_graph(catalog->catalog, initial->scene, o.graph);
-    srp::scene::SceneGraphOptions goal_graph_options = o.graph;
-    goal_graph_options.near.declared.insert(goal_graph_options.near.declared.end(), goal_near_pairs.begin(),
-                                            goal_near_pairs.end());
-    plan.goal_graph = srp::scene::build_scene_graph(catalog->catalog, goal->scene, goal_graph_options);
-    srp::scene::ProblemOptions po = o.problem;
-    po.near = o.graph.near;
-    plan.problem = srp::scene::make_rearrange_problem(catalog->catalog, plan.init_graph, &plan.goal_graph, po);
-    // A declared pair whose objects are not both in the goal scene is a goal over unknown objects.
-    for (const auto& [parent, child] : goal_near_pairs) {
-      bool found = false;
-      for (const auto& e : plan.goal_graph.edges)
-        if (e.relation == srp::scene::Relation::InRegion) {
-          const auto& v = plan.goal_graph.nodes[size_t(e.from)];
-          found = found || (plan.goal_graph.nodes[size_t(v.parent)].object_id == parent &&
-                            plan.goal_graph.nodes[size_t(e.to)].object_id == child);
-        }
-      if (!found)
-        srp::fail(catalog->catalog.find(parent) && catalog->catalog.find(child) ? SRP_E_NO_SOLUTION : SRP_E_NOT_FOUND,
-                  "options->goal_near_pairs: (" + std::to_string(parent) + ", " + std::to_string(child) +
-                      ") is not a near pair of the goal scene (both objects must be in it, neither on or in the other)");
+    const auto task_plan = [&](const srp::Scene& from, const std::vector<std::string>& forbidden_first) {
+      return srp::capi::task_plan(catalog->catalog, from, goal->scene, d, o, goal_near_pairs, forbidden_first);
+    };
+    const srp_plan_options* robot_options = options;
+    if (robot_options && robot_options->struct_size >= sizeof(srp_plan_options) && robot_options->robot) {
+      const srp::motion::ManipulationOptions mo = srp::capi::motion_options_from_c(*robot_options);
+      if (!initial->scene.camera_from_table) srp::fail(SRP_E_INVALID_ARG, "initial: motion planning needs the scene's table frame (camera_from_table)");
+      handle->motion = srp::motion::plan_task_and_motion(robot_options->robot->model, catalog->catalog, initial->scene, &goal->scene,
+                                                         task_plan, mo, robot_options->max_replans);
+      handle->plan = handle->motion->first_task;
+      handle->plan.steps = handle->motion->steps;
+    } else {
+      handle->plan = task_plan(initial->scene, {});
     }
-    srp::scene::solve_problem(d, plan, o.search);
     handle->domain_pddl = domain ? domain->pddl : srp::task::default_domain_pddl();
     srp::capi::fill_steps(*handle, initial->scene, d);
     *out = handle.release();

@@ -54,8 +54,16 @@ struct srp_task_plan_step {
   srp_plan_action action{};  // name / text / establishes point into `plan.steps` and `text`
 };
 
+#include "motion/robot_model.hpp"
+#include "motion/task_and_motion.hpp"
+
+struct srp_robot {
+  srp::motion::RobotModel model;  // immutable after load
+};
+
 struct srp_task_plan {
-  srp::scene::RearrangePlan plan;  // immutable after srp_plan
+  srp::scene::RearrangePlan plan;  // immutable after srp_plan; with a robot: steps = the moved ones
+  std::optional<srp::motion::TaskMotionPlan> motion;  // set when planned with a robot
   std::string domain_pddl;         // the domain it was planned in, as PDDL (for write_pddl)
   std::vector<srp_task_plan_step> steps;
 };

@@ -406,6 +406,63 @@ SRP_API void srp_domain_destroy(srp_domain *domain);
 SRP_API srp_status srp_domain_to_pddl(const srp_domain *domain, char *buf, size_t capacity, size_t *needed);
 
 /* ---------------------------------------------------------------------------------------------
+ * Robots (srp_robot): a URDF plus a companion JSON config naming the arm's joint chain, the
+ * end-effector link and tool centre point (TCP: z = approach, x = across the fingers, the origin
+ * between the finger pads, as the catalog's grasps), the gripper's opening range, the head camera
+ * and where the robot stands at the table. data/robots/fetch_like.robot.json is a Fetch-like 7-DoF
+ * arm on a prismatic torso. Arm configurations are arrays of `dof` doubles (radians, metres for
+ * prismatic joints) in chain order. A robot is immutable: it may be used from many threads at once.
+ * ------------------------------------------------------------------------------------------- */
+typedef struct srp_robot srp_robot;
+
+/* Loads the config (and the URDF it names, relative to the config's folder). Returns SRP_E_IO,
+ * SRP_E_FORMAT (malformed JSON/URDF, a broken chain, inverted joint limits, a home outside the
+ * limits; the message names the file and field), SRP_E_NOT_FOUND (a named joint or link). */
+SRP_API srp_status srp_robot_load(const char *config_path, srp_robot **out);
+SRP_API void srp_robot_destroy(srp_robot *robot);
+
+typedef struct srp_robot_info {
+  uint32_t struct_size;
+  const char *name;          /* valid until the robot is destroyed */
+  int32_t dof;               /* arm joints */
+  double min_opening, max_opening; /* gripper, metres between the pads */
+  srp_pose table_from_base;  /* where the config places the robot's root link in the table frame */
+  int32_t has_camera;        /* 1 when the config names a head camera */
+} srp_robot_info;
+SRP_API srp_status srp_robot_get_info(const srp_robot *robot, srp_robot_info *out);
+
+typedef int32_t srp_joint_type;
+#define SRP_JOINT_REVOLUTE 0
+#define SRP_JOINT_CONTINUOUS 1 /* planned within [-pi, pi] */
+#define SRP_JOINT_PRISMATIC 2
+
+typedef struct srp_joint_info {
+  uint32_t struct_size;
+  const char *name;          /* valid until the robot is destroyed */
+  srp_joint_type type;
+  double lower, upper;       /* radians or metres */
+  double max_velocity;       /* rad/s or m/s (the URDF's) */
+  double max_acceleration;   /* rad/s^2 or m/s^2 (the config's) */
+  double home;
+} srp_joint_info;
+/* Arm joint `index` in [0, dof). */
+SRP_API srp_status srp_robot_joint(const srp_robot *robot, int32_t index, srp_joint_info *out);
+
+/* Forward kinematics: the TCP pose in the robot's base frame for q[0..num_joints), num_joints == dof.
+ * SRP_E_INVALID_ARG for a wrong count, a non-finite value or one outside the joint limits. */
+SRP_API srp_status srp_robot_fk(const srp_robot *robot, const double *q, int32_t num_joints, srp_pose *out_base_from_tcp);
+/* Inverse kinematics (damped least squares from `seed`, then home, then seeded random restarts;
+ * 1 mm / 0.3 degree tolerance; joint limits respected; no collision checks). seed may be NULL
+ * (home). out_q gets num_joints values. SRP_E_NO_SOLUTION when the pose is out of reach. */
+SRP_API srp_status srp_robot_ik(const srp_robot *robot, const srp_pose *base_from_tcp, const double *seed,
+                                int32_t num_joints, double *out_q);
+/* The head camera's optical frame (z forward, x right, y down) in the base frame, with the arm at q
+ * (may be NULL: home; the camera does not depend on the arm for robots whose head is not on it).
+ * SRP_E_NOT_FOUND when the config names no camera. */
+SRP_API srp_status srp_robot_camera_pose(const srp_robot *robot, const double *q, int32_t num_joints,
+                                         srp_pose *out_base_from_camera);
+
+/* ---------------------------------------------------------------------------------------------
  * Task planning (srp_plan): initial and goal scenes -> scene graphs -> PDDL problem -> search ->
  * grounded pick/place actions. Goal semantics (the paper): every goal object keeps its support
  * relation (on, in, on the table) and every goal near pair must hold; exact poses need not; objects
@@ -433,6 +490,18 @@ typedef struct srp_plan_options {
    * other. May be NULL when num_goal_near_pairs is 0. */
   const int32_t *goal_near_pairs;
   int32_t num_goal_near_pairs;
+  /* Motion: with a robot, every action also gets its grasp or place pose and joint trajectories
+   * (srp_task_plan_motion); an action with no feasible motion makes the task planner try another
+   * order (at most max_replans times) before SRP_E_NO_SOLUTION. Both scenes need a table frame.
+   * NULL = a task plan only. Borrowed for the call. */
+  const srp_robot *robot;
+  int32_t use_table_from_base; /* 1: the robot stands at table_from_base; 0: where its config says */
+  srp_pose table_from_base;
+  double table_size_x, table_size_y; /* the table slab (centred on the table origin), metres; 1.2 x 0.8 */
+  double velocity_scale;       /* fraction of the joint velocity limits, (0, 1]; 1 */
+  double motion_time_limit_s;  /* per transit (RRTConnect), > 0; 2 */
+  uint64_t motion_seed;        /* same seed -> same trajectories; 1 */
+  int32_t max_replans;         /* >= 0; 3 */
 } srp_plan_options;
 
 SRP_API void srp_plan_options_init(srp_plan_options *options);
@@ -490,6 +559,60 @@ SRP_API srp_status srp_task_plan_problem_pddl(const srp_task_plan *plan, char *b
                                               size_t *needed);
 /* Writes domain.pddl and problem.pddl into `directory` (created if missing). SRP_E_IO. */
 SRP_API srp_status srp_task_plan_write_pddl(const srp_task_plan *plan, const char *directory);
+
+/* ---- Motion of a plan made with a robot (srp_plan_options.robot) ------------------------------
+ * Each action has segments: a pick = transit (to the pre-grasp), approach (gripper closes after
+ * it), lift; a place = transit (carrying), descend (gripper opens after it), retreat. A last
+ * return-home transit is action index -1. Trajectories are rest to rest, in the robot's arm joints
+ * (srp_robot_joint order), time-parameterised under its velocity and acceleration limits. */
+typedef int32_t srp_segment_kind;
+#define SRP_SEGMENT_TRANSIT 0
+#define SRP_SEGMENT_APPROACH 1
+#define SRP_SEGMENT_LIFT 2
+#define SRP_SEGMENT_DESCEND 3
+#define SRP_SEGMENT_RETREAT 4
+#define SRP_SEGMENT_HOME 5
+
+typedef int32_t srp_gripper_command;
+#define SRP_GRIPPER_KEEP 0
+#define SRP_GRIPPER_CLOSE 1 /* grasp: close on the object */
+#define SRP_GRIPPER_OPEN 2  /* release: open fully */
+
+typedef struct srp_action_motion {
+  uint32_t struct_size;
+  int32_t pick;                /* 1 pick, 0 place */
+  int32_t object_index;        /* in the initial scene */
+  srp_pose object_from_tcp;    /* the grasp (for places: the grasp the object is held by) */
+  int32_t grasp_index;         /* index into the catalog object's grasps, -1 when generated */
+  srp_pose table_from_object;  /* picks: where the object was; places: its resting pose */
+  int32_t num_segments;
+  double duration_s;           /* sum of the segments' durations */
+  double planning_s;
+} srp_action_motion;
+
+typedef struct srp_motion_segment {
+  uint32_t struct_size;
+  srp_segment_kind kind;
+  srp_gripper_command gripper_after;
+  int32_t num_points;
+  int32_t dof;
+  double duration_s;
+  int32_t smoothed;            /* transits: 1 when the CHOLMOD-smoothed path was kept */
+} srp_motion_segment;
+
+/* SRP_E_NOT_FOUND when the plan was made without a robot. */
+SRP_API srp_status srp_task_plan_motion(const srp_task_plan *plan, int32_t action, srp_action_motion *out);
+/* action in [0, count) or -1 (return home; SRP_E_NOT_FOUND if none); segment in [0, num_segments). */
+SRP_API srp_status srp_task_plan_segment(const srp_task_plan *plan, int32_t action, int32_t segment,
+                                         srp_motion_segment *out);
+/* Copies the segment's trajectory: times[num_points] (s), positions and velocities
+ * [num_points * dof] row-major. Any output may be NULL; capacity_points < num_points is
+ * SRP_E_BUFFER_TOO_SMALL. */
+SRP_API srp_status srp_task_plan_segment_points(const srp_task_plan *plan, int32_t action, int32_t segment,
+                                                double *times, double *positions, double *velocities,
+                                                int32_t capacity_points);
+/* How many task-level replans the motion needed. */
+SRP_API srp_status srp_task_plan_replans(const srp_task_plan *plan, int32_t *out);
 
 /* ---------------------------------------------------------------------------------------------
  * Perception: srp_estimate (DIGEST). Detections -> candidates (argmax label, box) -> scene
