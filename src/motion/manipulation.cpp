@@ -43,7 +43,8 @@ struct ManipulationPlanner::Impl {
   uint64_t plan_counter = 0;
 
   Impl(const RobotModel& r, const Catalog& c, const Scene& s, const ManipulationOptions& o)
-      : robot(r), catalog(c), options(o), initial(s), world(r, o.padding), q(r.home) {
+      : robot(r), catalog(c), options(o), initial(s), world(r, o.padding), q(o.start.value_or(r.home)) {
+    r.check_configuration(q, "start configuration");
     if (!s.camera_from_table) fail(SRP_E_INVALID_ARG, "initial scene: a table frame (camera_from_table) is needed for motion planning");
     world.set_base_pose(o.table_from_base.value_or(r.table_from_base));
     world.set_table(o.table_size_x, o.table_size_y);
@@ -165,7 +166,7 @@ ManipulationPlanner::ManipulationPlanner(const RobotModel& robot, const Catalog&
   if (!impl_->valid(impl_->q)) {
     CollisionWorld::Contact c;
     impl_->world.in_collision(impl_->q, robot.max_opening, &c);
-    fail(SRP_E_NO_SOLUTION, "motion planning: the robot's home configuration collides (" + c.first + " with " + c.second + ")");
+    fail(SRP_E_NO_SOLUTION, "motion planning: the robot's start configuration collides (" + c.first + " with " + c.second + ")");
   }
 }
 

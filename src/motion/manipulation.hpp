@@ -37,6 +37,7 @@ struct ManipulationOptions {
   int place_candidates = 60;
   double velocity_scale = 1.0;      // fraction of the URDF velocity limits
   bool return_home = true;          // a last transit back to the home configuration
+  std::optional<Eigen::VectorXd> start;  // the arm's configuration at the start; default home
   PathPlannerOptions planner;
   SmoothingOptions smoothing;
   IkOptions ik;

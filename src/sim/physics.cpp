@@ -165,7 +165,7 @@ SettleResult settle(const std::vector<PhysicsBody>& bodies, const PhysicsOptions
     // against a 4000-triangle bowl cost seconds per settle. The FCL check on the full meshes
     // (contact_check.hpp) rejects any scene where the simplification let them interpenetrate.
     const Mesh& mesh = b.model->mesh_at_lod(1);
-    if (!b.dynamic && b.model->support == Support::In) {
+    if (!b.dynamic && b.model->support != Support::None) {
       rigid[i] = w->add_body(w->mesh_shape(mesh, options.margin), 0, to_bt(b.table_from_object),
                              int(i), options.friction);
       continue;
@@ -202,7 +202,7 @@ SettleResult settle(const std::vector<PhysicsBody>& bodies, const PhysicsOptions
   for (size_t i = 0; i < bodies.size(); ++i) {
     const Pose body_pose = from_bt(rigid[i]->getWorldTransform());
     result.table_from_object[i] =
-        bodies[i].dynamic || bodies[i].model->support != Support::In
+        bodies[i].dynamic || bodies[i].model->support == Support::None
             ? Pose(body_pose * Eigen::Translation3d(-com[i]))
             : bodies[i].table_from_object;
     if (!bodies[i].dynamic) result.table_from_object[i] = bodies[i].table_from_object;

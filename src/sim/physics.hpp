@@ -4,9 +4,9 @@
 // Shapes: a moving object is the convex hull of its mesh (btConvexHullShape, exact hull from
 // btConvexHullComputer) placed around its centre of mass (volume centroid of the closed mesh), so
 // that a mug lies down like a mug rather than rolling back up like a weeble. A frozen (static)
-// object that holds things (catalog support "in": tray, bowl) is its exact triangle mesh
-// (btBvhTriangleMeshShape) so that its cavity can hold what is dropped into it; other frozen
-// objects keep their hull. The real mesh lies inside its hull, so hull contacts at rest mean no
+// object that holds things (catalog support "in" or "on": tray, bowl, plate, box) is its exact
+// triangle mesh (btBvhTriangleMeshShape) so that its cavity or well holds what is dropped onto it
+// (a plate's hull would fill its well); other frozen objects keep their hull. The real mesh lies inside its hull, so hull contacts at rest mean no
 // interpenetration of the real meshes (checked separately with FCL, sim/contact_check.hpp).
 //
 // Deterministic: single-threaded Bullet with a fixed time step and a fixed rest criterion gives

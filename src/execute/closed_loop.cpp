@@ -1,0 +1,221 @@
+#include "execute/closed_loop.hpp"
+
+#include "core/error.hpp"
+#include "scene/scene_graph.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace srp::execute {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The scene with object `instance` moved to table_from_object (frames of `scene`).
+void move_object(Scene& scene, int instance, const Pose& table_from_object) {
+  scene.objects[size_t(instance)].camera_from_object = *scene.camera_from_table * table_from_object;
+}
+
+}  // namespace
+
+std::vector<std::string> relation_summary(const Catalog& catalog, const Scene& scene) {
+  const scene::SceneGraph g = scene::build_scene_graph(catalog, scene);
+  std::vector<std::string> out;
+  for (size_t n = 0; n < g.nodes.size(); ++n) {
+    if (g.nodes[n].kind != scene::GraphNode::Kind::Object) continue;
+    const int s = g.supporter_of(int(n));
+    const std::string support = s < 0 ? "unsupported" : s == 0 ? "on table" : std::string(scene::relation_name(
+        std::find_if(g.edges.begin(), g.edges.end(), [&](const scene::GraphEdge& e) {
+          return e.from == int(n) && e.to == s && (e.relation == scene::Relation::On || e.relation == scene::Relation::In);
+        })->relation)) + " " + g.nodes[size_t(s)].name;
+    out.push_back(g.nodes[n].name + " " + support);
+  }
+  for (const auto& e : g.edges)
+    if (e.relation == scene::Relation::InRegion)
+      out.push_back(g.nodes[size_t(e.to)].name + " near " + g.nodes[size_t(g.nodes[size_t(e.from)].parent)].name);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Scene perceive_expected(const Catalog& catalog, const Observation& obs, const Scene& expected, const EstimateOptions& options,
+                        double confirm_distance) {
+  if (!obs.camera_from_table || !expected.camera_from_table)
+    fail(SRP_E_INVALID_ARG, "re-perception needs the observation's and the expected scene's table frames");
+  const Camera& K = obs.camera;
+  const Pose expected_table_from_camera = expected.camera_from_table->inverse();
+  // Detections: the expected objects' projected mesh boxes, in the order of the scene, scores
+  // decreasing so that DIGEST estimates them in that order.
+  std::vector<Detection> detections;
+  std::vector<int> instance_of;
+  for (size_t i = 0; i < expected.objects.size(); ++i) {
+    const ObjectModel* m = catalog.find(expected.objects[i].object_id);
+    if (!m) fail(SRP_E_NOT_FOUND, "re-perception: object id " + std::to_string(expected.objects[i].object_id) + " not in the catalog");
+    const Pose cam_from_obj = *obs.camera_from_table * expected_table_from_camera * expected.objects[i].camera_from_object;
+    double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+    for (const auto& v : m->mesh_at_lod(2).vertices) {
+      const Eigen::Vector3d p = cam_from_obj * v.cast<double>();
+      if (p.z() <= 0.05) continue;
+      const double u = K.fx * p.x() / p.z() + K.cx, w = K.fy * p.y() / p.z() + K.cy;
+      x0 = std::min(x0, u), x1 = std::max(x1, u), y0 = std::min(y0, w), y1 = std::max(y1, w);
+    }
+    x0 = std::max(0.0, x0 - 4), y0 = std::max(0.0, y0 - 4), x1 = std::min(double(K.width), x1 + 4), y1 = std::min(double(K.height), y1 + 4);
+    if (!(x1 - x0 >= 4 && y1 - y0 >= 4)) continue;  // out of view: keeps its expected pose
+    Detection d;
+    d.box = {int(x0), int(y0), int(x1 - x0), int(y1 - y0)};
+    d.scores[m->id] = 0.9 - 0.01 * double(detections.size());
+    detections.push_back(d);
+    instance_of.push_back(int(i));
+  }
+  Scene observed = expected;
+  observed.camera = K;
+  observed.camera_from_table = obs.camera_from_table;
+  for (size_t i = 0; i < expected.objects.size(); ++i)
+    observed.objects[i].camera_from_object = *obs.camera_from_table * expected_table_from_camera * expected.objects[i].camera_from_object;
+  if (detections.empty()) return observed;
+  EstimateOptions o = options;
+  o.mode = PoseMode::ThreeDof;
+  o.camera_from_table = obs.camera_from_table;
+  const EstimateResult r = estimate_scene(obs.depth, K, catalog, detections, int(detections.size()), o);
+  if (r.best_hypothesis < 0) return observed;
+  const HypothesisResult& best = r.hypotheses[size_t(r.best_hypothesis)];
+  for (size_t k = 0; k < best.objects.size(); ++k) {
+    // Candidates keep the detections' order (one hypothesis with all of them).
+    const int instance = instance_of[std::min(k, instance_of.size() - 1)];
+    if (best.objects[k].object_id != observed.objects[size_t(instance)].object_id) continue;
+    // An estimate close to the expected pose confirms it (and perception noise must not flip a
+    // resting relation); one far from it says the object is elsewhere.
+    const Eigen::Vector3d moved = best.objects[k].camera_from_object.translation() -
+                                  observed.objects[size_t(instance)].camera_from_object.translation();
+    observed.objects[size_t(instance)].score = best.objects[k].score;
+    if (moved.norm() <= confirm_distance) continue;
+    observed.objects[size_t(instance)].camera_from_object = best.objects[k].camera_from_object;
+  }
+  return observed;
+}
+
+ExecutionReport execute_plan(const motion::RobotModel& robot, const Catalog& catalog, const Scene& initial, const Scene& goal,
+                             const motion::TaskPlanner& task_planner, const motion::TaskMotionPlan& first_plan,
+                             Controller& controller, const ExecuteOptions& options) {
+  const auto t_start = Clock::now();
+  ExecutionReport report;
+  motion::TaskMotionPlan plan = first_plan;
+  Scene expected = initial;  // what the world should look like before plan.steps[k]
+  Scene checkpoint = initial;  // the expected scene at the last empty hand
+  size_t k = 0;
+  int counter = 0;
+  std::optional<Scene> observed_scene;
+  for (;;) {
+    if (k == plan.steps.size()) {
+      // Return home, then judge the goal on the final scene.
+      if (plan.motion.home) {
+        std::string why;
+        if (!controller.execute_trajectory(plan.motion.home->trajectory, why)) report.message = "return home: " + why;
+      }
+      report.final_scene = observed_scene.value_or(expected);
+      report.final_observed = observed_scene.has_value();
+      break;
+    }
+    const auto t0 = Clock::now();
+    const scene::PlanStep& step = plan.steps[k];
+    const motion::ActionMotion& a = plan.motion.actions[k];
+    StepReport s;
+    s.index = counter++;
+    s.action = motion::step_text(step);
+    s.success = true;
+    for (const motion::MotionSegment& seg : a.segments) {
+      std::string why;
+      if (!controller.execute_trajectory(seg.trajectory, why)) {
+        s.success = false, s.message = std::string(motion::segment_kind_name(seg.kind)) + ": " + why;
+        break;
+      }
+      if (seg.gripper_after == motion::MotionSegment::Gripper::Close && !controller.set_gripper(robot.min_opening, true, why)) {
+        s.success = false, s.message = "grasp: " + why;
+        break;
+      }
+      if (seg.gripper_after == motion::MotionSegment::Gripper::Open && !controller.set_gripper(robot.max_opening, false, why)) {
+        s.success = false, s.message = "release: " + why;
+        break;
+      }
+    }
+    observed_scene.reset();
+    if (s.success && !a.pick) {
+      move_object(expected, a.instance, a.table_from_object);
+      checkpoint = expected;
+      if (options.perceive) {
+        if (auto obs = controller.observe()) {
+          const Scene observed = perceive_expected(catalog, *obs, expected, options.estimate, options.confirm_distance);
+          s.observed_relations = relation_summary(catalog, observed);
+          observed_scene = observed;
+          if (s.observed_relations != relation_summary(catalog, expected)) {
+            s.success = false;
+            s.message = "the observed scene graph deviates from the expected one";
+          }
+        }
+      }
+    }
+    s.seconds = seconds_since(t0);
+    report.steps.push_back(s);
+    if (!controller.report(s)) {
+      report.cancelled = true;
+      report.message = "cancelled by the controller after step " + std::to_string(s.index);
+      report.final_scene = observed_scene.value_or(expected);
+      break;
+    }
+    if (s.success) {
+      ++k;
+      continue;
+    }
+    // Failure: replan from what is known.
+    if (report.replans >= options.max_replans) {
+      report.message = s.action + ": " + s.message + " (no replans left)";
+      report.final_scene = observed_scene.value_or(expected);
+      break;
+    }
+    std::string why;
+    const bool was_holding = a.pick ? s.message.rfind("transit", 0) != 0 : true;
+    controller.set_gripper(robot.max_opening, false, why);
+    Scene from = checkpoint;
+    if (auto obs = options.perceive ? controller.observe() : std::nullopt) {
+      from = perceive_expected(catalog, *obs, checkpoint, options.estimate, options.confirm_distance);
+    } else if (was_holding && !observed_scene) {
+      report.message = s.action + ": " + s.message + " while carrying, and the controller cannot observe where the object went";
+      report.final_scene = expected;
+      break;
+    }
+    if (observed_scene) from = *observed_scene;
+    motion::ManipulationOptions mo = options.motion;
+    if (auto q = controller.joint_state()) mo.start = *q;
+    ++report.replans;
+    try {
+      plan = motion::plan_task_and_motion(robot, catalog, from, &goal, task_planner, mo, options.max_replans);
+    } catch (const Error& e) {
+      report.message = "replanning after " + s.action + " failed: " + e.what();
+      report.final_scene = from;
+      break;
+    }
+    expected = from;
+    checkpoint = from;
+    k = 0;
+  }
+  // Success: every step done and the goal's relations hold in the final scene.
+  if (report.message.empty() && !report.cancelled) {
+    const std::vector<std::string> want = relation_summary(catalog, goal), got = relation_summary(catalog, report.final_scene);
+    std::vector<std::string> missing;
+    for (const auto& r : want)
+      if (std::find(got.begin(), got.end(), r) == got.end()) missing.push_back(r);
+    report.success = missing.empty();
+    if (!missing.empty()) {
+      report.message = "goal relations that do not hold:";
+      for (const auto& m : missing) report.message += " (" + m + ")";
+    }
+  }
+  report.seconds = seconds_since(t_start);
+  return report;
+}
+
+}  // namespace srp::execute

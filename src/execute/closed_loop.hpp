@@ -1,0 +1,60 @@
+// srp_execute: runs a task-and-motion plan through a Controller, closing the loop.
+//
+// Per step: the segments' trajectories are sent in order, the gripper closes after an approach and
+// opens after a descent. After each place (hand empty), when the controller can observe, the scene
+// is re-perceived with DIGEST seeded by the expected scene (detections are the expected objects'
+// projected boxes, 3-DoF mode on the known table) and its scene graph compared with the expected
+// one (every object's supporter and near parents). A failed controller call or a deviation leads
+// to replanning (task and motion) from the observed scene when there is one, else from the
+// expected state before the failed step (a failure while carrying cannot be recovered without an
+// observation), at most max_replans times. The result is a report: per step the action, success,
+// the observed relations and time.
+#pragma once
+
+#include "execute/controller.hpp"
+#include "motion/task_and_motion.hpp"
+#include "perceive/estimator.hpp"
+
+namespace srp::execute {
+
+struct ExecuteOptions {
+  int max_replans = 3;
+  bool perceive = true;                 // re-perceive after each place when the controller observes
+  EstimateOptions estimate;             // particles/iterations for re-perception (see defaults below)
+  double confirm_distance = 0.03;       // metres: see perceive_expected
+  motion::ManipulationOptions motion;   // for replanning
+  ExecuteOptions() {
+    estimate.particles = 120;
+    estimate.iterations = 60;
+    estimate.threads = 1;
+  }
+};
+
+struct ExecutionReport {
+  std::vector<StepReport> steps;
+  bool success = false;     // every step ran and (when observed) the goal relations hold
+  bool cancelled = false;
+  int replans = 0;
+  Scene final_scene;        // observed when perceived, else expected
+  bool final_observed = false;
+  std::string message;      // why it stopped, when not successful
+  double seconds = 0;
+};
+
+ExecutionReport execute_plan(const motion::RobotModel& robot, const Catalog& catalog, const Scene& initial, const Scene& goal,
+                             const motion::TaskPlanner& task_planner, const motion::TaskMotionPlan& plan, Controller& controller,
+                             const ExecuteOptions& options);
+
+// DIGEST re-perception seeded with the expected scene (objects in its camera and table frame):
+// returns the observed scene in the observation's camera. An object whose estimate lies within
+// confirm_distance (metres) of its expected position keeps the expected pose (the estimate
+// confirms it, and perception noise must not flip an on/in relation); one further away takes the
+// estimate (it is not where it was expected).
+Scene perceive_expected(const Catalog& catalog, const Observation& observation, const Scene& expected, const EstimateOptions& options,
+                        double confirm_distance);
+
+// Every object's supporter id (0 = table) and near parents, as text, for comparing graphs:
+// "mug on plate", "mug near tray". Sorted.
+std::vector<std::string> relation_summary(const Catalog& catalog, const Scene& scene);
+
+}  // namespace srp::execute

@@ -1,0 +1,173 @@
+#include "execute/sim_robot.hpp"
+
+#include "core/error.hpp"
+#include "motion/collision_world.hpp"
+#include "motion/kinematics.hpp"
+#include "motion/path_planner.hpp"
+#include "render/cpu_rasterizer.hpp"
+#include "sim/color_render.hpp"
+#include "sim/physics.hpp"
+#include "sim/sensor.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace srp::execute {
+
+Pose head_camera_from_table(const motion::RobotModel& robot, const Pose& table_from_base) {
+  if (robot.camera_link < 0) fail(SRP_E_NOT_FOUND, "robot '" + robot.name + "': no head camera in its config");
+  std::vector<Pose> links;
+  motion::link_poses(robot, robot.home, robot.max_opening, links);
+  return (table_from_base * links[size_t(robot.camera_link)]).inverse();
+}
+
+struct SimulatedRobot::Impl {
+  const motion::RobotModel& robot;
+  const Catalog& catalog;
+  SimOptions options;
+  Scene truth;  // camera = head camera; objects in the camera frame
+  Pose table_from_base;
+  motion::CollisionWorld world;
+  Eigen::VectorXd q;
+  int held = -1;
+  Pose tcp_from_held = Pose::Identity();
+  int trajectories = 0, observations = 0;
+  Mesh table_mesh;
+
+  Impl(const motion::RobotModel& r, const Catalog& c, const Scene& s, const SimOptions& o)
+      : robot(r), catalog(c), options(o), world(r, 0.0), q(r.home) {
+    if (!s.camera_from_table) fail(SRP_E_INVALID_ARG, "simulated robot: the true scene needs camera_from_table");
+    table_from_base = o.table_from_base.value_or(r.table_from_base);
+    world.set_base_pose(table_from_base);
+    world.set_table(o.table_size_x, o.table_size_y);
+    table_mesh = sim::make_table_mesh(o.table_size_x / 2, o.table_size_y / 2);
+    truth.camera = o.camera;
+    truth.camera_from_table = head_camera_from_table(r, table_from_base);
+    const Pose table_from_camera = s.camera_from_table->inverse();
+    for (const auto& obj : s.objects) {
+      const ObjectModel* m = c.find(obj.object_id);
+      if (!m) fail(SRP_E_NOT_FOUND, "simulated robot: object id " + std::to_string(obj.object_id) + " not in the catalog");
+      const Pose table_from_object = table_from_camera * obj.camera_from_object;
+      world.add_object(*m, table_from_object);
+      truth.objects.push_back({obj.object_id, *truth.camera_from_table * table_from_object, 1.0});
+    }
+  }
+
+  void sync_truth() {
+    for (int i = 0; i < world.object_count(); ++i)
+      truth.objects[size_t(i)].camera_from_object = *truth.camera_from_table * world.object_pose(i);
+  }
+};
+
+SimulatedRobot::SimulatedRobot(const motion::RobotModel& robot, const Catalog& catalog, const Scene& truth, const SimOptions& options)
+    : impl_(std::make_unique<Impl>(robot, catalog, truth, options)) {}
+SimulatedRobot::~SimulatedRobot() = default;
+
+bool SimulatedRobot::execute_trajectory(const motion::Trajectory& trajectory, std::string& why) {
+  Impl& w = *impl_;
+  const int call = w.trajectories++;
+  if (call == w.options.fail_trajectory) {
+    why = "simulated failure injected at trajectory " + std::to_string(call);
+    return false;
+  }
+  if (trajectory.size() == 0) return true;
+  if ((trajectory.positions.front() - w.q).cwiseAbs().maxCoeff() > 1e-3) {
+    why = "the trajectory does not start at the arm's current configuration";
+    return false;
+  }
+  // The arm moves through the trajectory; with something held, the gripper and the held object
+  // may touch what they grasp or rest on (the planner's touch allowance), so only the rest of the
+  // arm is checked then: an arm link hitting anything stops the motion.
+  const motion::JointPath path = motion::densify_path(trajectory.positions, w.options.check_resolution);
+  std::vector<int> touch{motion::CollisionWorld::kTable};
+  for (int i = 0; i < w.world.object_count(); ++i) touch.push_back(i);
+  w.world.set_allowed_touch(touch);
+  for (const auto& state : path) {
+    motion::CollisionWorld::Contact c;
+    if (w.world.in_collision(state, w.robot.max_opening, &c) && c.first.rfind("held:", 0) != 0) {
+      why = "the arm collided: " + c.first + " with " + c.second;
+      w.world.set_allowed_touch({});
+      return false;
+    }
+    w.q = state;
+  }
+  w.world.set_allowed_touch({});
+  if (w.held >= 0) w.world.set_object_pose(w.held, w.world.carried_pose(w.q));
+  w.sync_truth();
+  return true;
+}
+
+bool SimulatedRobot::set_gripper(double opening, bool close, std::string& why) {
+  Impl& w = *impl_;
+  const Pose table_from_tcp = w.table_from_base * motion::tcp_pose(w.robot, w.q);
+  if (close) {
+    if (w.held >= 0) return true;
+    // The object with the most mesh vertices inside the closing region between the pads.
+    int best = -1;
+    size_t best_count = 0;
+    for (int i = 0; i < w.world.object_count(); ++i) {
+      const ObjectModel& m = w.world.object_model(i);
+      const Pose tcp_from_object = table_from_tcp.inverse() * w.world.object_pose(i);
+      size_t count = 0;
+      for (const auto& v : m.mesh_at_lod(1).vertices) {
+        const Eigen::Vector3d p = tcp_from_object * v.cast<double>();
+        if (std::abs(p.x()) <= w.robot.max_opening / 2 && std::abs(p.y()) <= 0.02 && std::abs(p.z()) <= 0.03) ++count;
+      }
+      if (count > best_count) best = i, best_count = count;
+    }
+    if (best < 0) {
+      why = "nothing between the fingers";
+      return false;
+    }
+    w.held = best;
+    w.tcp_from_held = table_from_tcp.inverse() * w.world.object_pose(best);
+    w.world.attach(best, w.tcp_from_held);
+    return true;
+  }
+  (void)opening;
+  if (w.held < 0) return true;
+  // Release: the object drops and settles on whatever is below it; the others stay frozen.
+  const int released = w.held;
+  w.world.detach();
+  w.held = -1;
+  std::vector<sim::PhysicsBody> bodies;
+  for (int i = 0; i < w.world.object_count(); ++i) bodies.push_back({&w.world.object_model(i), w.world.object_pose(i), i == released, false});
+  sim::PhysicsOptions po;
+  po.table_half_extents = Eigen::Vector2d(w.options.table_size_x / 2, w.options.table_size_y / 2);
+  const sim::SettleResult settled = sim::settle(bodies, po);
+  w.world.set_object_pose(released, settled.table_from_object[size_t(released)]);
+  w.sync_truth();
+  return true;
+}
+
+std::optional<Eigen::VectorXd> SimulatedRobot::joint_state() { return impl_->q; }
+
+std::optional<Observation> SimulatedRobot::observe() {
+  Impl& w = *impl_;
+  const Camera& K = w.truth.camera;
+  std::vector<RenderItem> items;
+  for (size_t i = 0; i < w.truth.objects.size(); ++i)
+    items.push_back({&w.world.object_model(int(i)).mesh, w.truth.objects[i].camera_from_object.cast<float>(), int32_t(i)});
+  items.push_back({&w.table_mesh, w.truth.camera_from_table->cast<float>(), int32_t(items.size())});
+  const size_t npx = size_t(K.width) * size_t(K.height);
+  std::vector<float> depth(npx, 0.0f);
+  std::vector<int32_t> labels(npx, -1);
+  CpuRenderer renderer(1);
+  renderer.render(K, items.data(), items.size(), depth.data(), labels.data());
+  Observation o;
+  o.camera = K;
+  o.camera_from_table = w.truth.camera_from_table;
+  o.depth = DepthImage(K.width, K.height);
+  o.depth.pixels = depth;
+  if (w.options.sensor_noise) {
+    sim::Rng rng(sim::Rng::derive(w.options.seed, uint64_t(++w.observations)));
+    o.depth = sim::simulate_depth(o.depth, K, sim::SensorOptions{}, rng);
+  }
+  return o;
+}
+
+Scene SimulatedRobot::scene() const { return impl_->truth; }
+int SimulatedRobot::held() const { return impl_->held; }
+int SimulatedRobot::trajectories_run() const { return impl_->trajectories; }
+
+}  // namespace srp::execute

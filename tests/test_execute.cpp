@@ -1,0 +1,103 @@
+// Execution: the simulated robot runs the tray plan; an injected controller failure triggers
+// replanning; a controller that cancels stops cleanly; closed-loop re-perception on the head camera.
+#include "execute/closed_loop.hpp"
+#include "execute/sim_robot.hpp"
+#include "io/scene_json.hpp"
+#include "model/tableware.hpp"
+#include "motion/task_and_motion.hpp"
+#include "scene/rearrange.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace srp;
+
+namespace {
+
+struct TrayTask {
+  motion::RobotModel robot = motion::load_robot(std::string(SRP_SOURCE_DIR) + "/data/robots/fetch_like.robot.json");
+  Catalog catalog = make_tableware();
+  Scene init = read_scene_json(std::string(SRP_SOURCE_DIR) + "/data/tray_init.json").scene;
+  Scene goal = read_scene_json(std::string(SRP_SOURCE_DIR) + "/data/tray_goal.json").scene;
+  motion::TaskPlanner planner = [this](const Scene& from, const std::vector<std::string>& forbidden) {
+    scene::RearrangeOptions o;
+    o.search.forbidden_first = forbidden;
+    return scene::plan_rearrangement(catalog, from, &goal, nullptr, o);
+  };
+  motion::TaskMotionPlan plan() { return motion::plan_task_and_motion(robot, catalog, init, &goal, planner, {}); }
+};
+
+class CancellingSim : public execute::SimulatedRobot {
+ public:
+  using SimulatedRobot::SimulatedRobot;
+  bool report(const execute::StepReport& s) override { return s.index < 1; }
+};
+
+}  // namespace
+
+TEST(Execute, SimulatedRobotSetsTheTrayOpenLoop) {
+  TrayTask t;
+  const motion::TaskMotionPlan plan = t.plan();
+  execute::SimOptions so;
+  execute::SimulatedRobot sim(t.robot, t.catalog, t.init, so);
+  execute::ExecuteOptions eo;
+  eo.perceive = false;
+  const execute::ExecutionReport r = execute::execute_plan(t.robot, t.catalog, t.init, t.goal, t.planner, plan, sim, eo);
+  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.replans, 0);
+  ASSERT_EQ(r.steps.size(), plan.steps.size());
+  for (const auto& s : r.steps) EXPECT_TRUE(s.success) << s.action << ": " << s.message;
+  // The true (simulated, settled) scene satisfies the goal's relations.
+  const auto want = execute::relation_summary(t.catalog, t.goal), got = execute::relation_summary(t.catalog, sim.scene());
+  std::string all;
+  for (const auto& rel : got) all += rel + "; ";
+  for (const auto& rel : want) EXPECT_NE(std::find(got.begin(), got.end(), rel), got.end()) << rel << " not in " << all;
+  EXPECT_EQ(sim.held(), -1);
+}
+
+TEST(Execute, AFailedTrajectoryTriggersReplanning) {
+  TrayTask t;
+  const motion::TaskMotionPlan plan = t.plan();
+  execute::SimOptions so;
+  so.fail_trajectory = 0;  // the very first transit fails
+  execute::SimulatedRobot sim(t.robot, t.catalog, t.init, so);
+  execute::ExecuteOptions eo;
+  eo.perceive = false;
+  const execute::ExecutionReport r = execute::execute_plan(t.robot, t.catalog, t.init, t.goal, t.planner, plan, sim, eo);
+  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.replans, 1);
+  ASSERT_GE(r.steps.size(), 2u);
+  EXPECT_FALSE(r.steps[0].success);
+  EXPECT_NE(r.steps[0].message.find("simulated failure"), std::string::npos);
+}
+
+TEST(Execute, ACancellingControllerStopsCleanly) {
+  TrayTask t;
+  const motion::TaskMotionPlan plan = t.plan();
+  CancellingSim sim(t.robot, t.catalog, t.init, execute::SimOptions{});
+  execute::ExecuteOptions eo;
+  eo.perceive = false;
+  const execute::ExecutionReport r = execute::execute_plan(t.robot, t.catalog, t.init, t.goal, t.planner, plan, sim, eo);
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.steps.size(), 2u);
+  EXPECT_NE(r.message.find("cancelled"), std::string::npos);
+}
+
+TEST(Execute, ClosedLoopReperceptionMatchesTheExpectedGraph) {
+  TrayTask t;
+  const motion::TaskMotionPlan plan = t.plan();
+  execute::SimulatedRobot sim(t.robot, t.catalog, t.init, execute::SimOptions{});
+  execute::ExecuteOptions eo;
+  eo.estimate.threads = 2;
+  const execute::ExecutionReport r = execute::execute_plan(t.robot, t.catalog, t.init, t.goal, t.planner, plan, sim, eo);
+  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(r.final_observed);
+  int perceived = 0;
+  for (const auto& s : r.steps) perceived += !s.observed_relations.empty();
+  EXPECT_GE(perceived, 1);
+  for (const auto& s : r.steps) {
+    std::string rels;
+    for (const auto& x : s.observed_relations) rels += x + "; ";
+    std::cout << s.action << " " << (s.success ? "ok" : "FAILED " + s.message) << " " << s.seconds << " s  " << rels << "\n";
+  }
+}
