@@ -117,6 +117,30 @@ srp_plan_action classify(const scene::RearrangePlan& plan, const scene::PlanStep
   return a;
 }
 
+void fill_steps(srp_task_plan& h, const Scene& initial, const task::Domain& domain) {
+  std::map<int, int> index_of_id;
+  for (size_t i = 0; i < initial.objects.size(); ++i) index_of_id.emplace(initial.objects[i].object_id, int(i));
+  std::map<std::string, std::string> region_parent;  // (has p v): v -> p
+  for (const auto& atom : h.plan.problem.problem.init)
+    if (atom.predicate == "has" && atom.args.size() == 2) region_parent[atom.args[1]] = atom.args[0];
+  const std::set<task::Atom> goal(h.plan.problem.problem.goal.begin(), h.plan.problem.problem.goal.end());
+  h.steps.resize(h.plan.steps.size());
+  for (size_t i = 0; i < h.plan.steps.size(); ++i) {
+    const scene::PlanStep& s = h.plan.steps[i];
+    srp_task_plan_step& out = h.steps[i];
+    out.text = "(" + s.action;
+    for (const auto& arg : s.args) out.text += " " + arg;
+    out.text += ")";
+    out.action = classify(h.plan, s, domain, index_of_id, region_parent, goal);
+    out.action.name = s.action.c_str();
+    out.action.text = out.text.c_str();
+    out.action.num_args = int32_t(s.args.size());
+    out.action.establishes = s.establishes.c_str();
+  }
+}
+
+}  // namespace
+
 // plan_rearrangement's pipeline, except that the declared near pairs apply to the goal scene
 // only: they say what the demonstration means, not what the initial scene already holds (and in
 // the goal graph they win over a geometric near parent, one parent per child).
@@ -151,29 +175,6 @@ scene::RearrangePlan task_plan(const Catalog& catalog, const Scene& initial, con
   return plan;
 }
 
-void fill_steps(srp_task_plan& h, const Scene& initial, const task::Domain& domain) {
-  std::map<int, int> index_of_id;
-  for (size_t i = 0; i < initial.objects.size(); ++i) index_of_id.emplace(initial.objects[i].object_id, int(i));
-  std::map<std::string, std::string> region_parent;  // (has p v): v -> p
-  for (const auto& atom : h.plan.problem.problem.init)
-    if (atom.predicate == "has" && atom.args.size() == 2) region_parent[atom.args[1]] = atom.args[0];
-  const std::set<task::Atom> goal(h.plan.problem.problem.goal.begin(), h.plan.problem.problem.goal.end());
-  h.steps.resize(h.plan.steps.size());
-  for (size_t i = 0; i < h.plan.steps.size(); ++i) {
-    const scene::PlanStep& s = h.plan.steps[i];
-    srp_task_plan_step& out = h.steps[i];
-    out.text = "(" + s.action;
-    for (const auto& arg : s.args) out.text += " " + arg;
-    out.text += ")";
-    out.action = classify(h.plan, s, domain, index_of_id, region_parent, goal);
-    out.action.name = s.action.c_str();
-    out.action.text = out.text.c_str();
-    out.action.num_args = int32_t(s.args.size());
-    out.action.establishes = s.establishes.c_str();
-  }
-}
-
-}  // namespace
 }  // namespace srp::capi
 
 extern "C" {
@@ -249,6 +250,7 @@ SRP_API srp_status srp_plan(const srp_catalog* catalog, const srp_scene* initial
                                                          task_plan, mo, robot_options->max_replans);
       handle->plan = handle->motion->first_task;
       handle->plan.steps = handle->motion->steps;
+      handle->inputs = srp_task_plan::Inputs{initial->scene, goal->scene, d, o, goal_near_pairs, mo, robot_options->robot};
     } else {
       handle->plan = task_plan(initial->scene, {});
     }

@@ -64,6 +64,29 @@ struct srp_robot {
 struct srp_task_plan {
   srp::scene::RearrangePlan plan;  // immutable after srp_plan; with a robot: steps = the moved ones
   std::optional<srp::motion::TaskMotionPlan> motion;  // set when planned with a robot
+  // What srp_execute needs to replan (kept when planned with a robot).
+  struct Inputs {
+    srp::Scene initial, goal;
+    srp::task::Domain domain;
+    srp::scene::RearrangeOptions options;
+    std::vector<std::pair<int, int>> goal_near_pairs;
+    srp::motion::ManipulationOptions motion;
+    const srp_robot* robot = nullptr;
+  };
+  std::optional<Inputs> inputs;
   std::string domain_pddl;         // the domain it was planned in, as PDDL (for write_pddl)
   std::vector<srp_task_plan_step> steps;
+};
+
+#include "execute/closed_loop.hpp"
+#include "execute/sim_robot.hpp"
+
+struct srp_execution_report {
+  srp::execute::ExecutionReport report;
+  std::vector<std::string> observed;  // per step: the observed relations joined with "; "
+};
+
+struct srp_sim_robot {
+  std::unique_ptr<srp::execute::SimulatedRobot> sim;
+  std::vector<float> depth;  // the last observation, which srp_controller.observe points into
 };
