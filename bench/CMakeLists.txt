@@ -5,5 +5,6 @@ foreach(src ${SRP_BENCHES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE srp_internal)
   target_compile_options(${name} PRIVATE ${SRP_FAST_MATH})
-  target_compile_definitions(${name} PRIVATE SRP_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+  target_compile_definitions(${name} PRIVATE SRP_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+                                             SRP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()

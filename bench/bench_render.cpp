@@ -1,4 +1,4 @@
-// Render throughput: the CPU rasterizer (one thread, and CpuRenderer over 2 threads at 640x480) and
+// Render throughput: the CPU rasterizer (one thread, and CpuRenderer over 2 threads) and
 // the OSMesa reference, at 640x480, 160x120 (the whole image at quarter resolution) and a 100x100
 // ROI around the object, for a ~5 000-triangle sphere and the LM-O driller with its LOD levels.
 // Prints one JSON object. Usage: bench_render [--quick] [--only MESH/VIEW-substring]
@@ -250,10 +250,11 @@ int main(int argc, char** argv) {
       c["cpu_1thread"] = measure(cam, min_s, true, [&](Buffers& b) {
         cpu1.rasterize(cam, &item, 1, b.depth.data(), b.labels.data());
       });
-      if (vname == "640x480")
-        c["cpu_2threads"] = measure(cam, min_s, false, [&](Buffers& b) {
-          cpu2.render(cam, &item, 1, b.depth.data(), b.labels.data());
-        });
+      // Every view: CpuRenderer keeps small renders on the calling thread, and 2 threads must never
+      // be markedly slower than 1 (compare with cpu_1thread's wall_us_per_render).
+      c["cpu_2threads"] = measure(cam, min_s, false, [&](Buffers& b) {
+        cpu2.render(cam, &item, 1, b.depth.data(), b.labels.data());
+      });
       if (osmesa) {
         try {
           c["osmesa"] = measure(cam, min_s, false, [&](Buffers& b) {

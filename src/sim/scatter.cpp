@@ -1,0 +1,52 @@
+#include "sim/scatter.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace srp::sim {
+
+std::vector<PlacedObject> scatter_upright(const Catalog& catalog, const std::vector<int>& object_ids,
+                                          const Eigen::AlignedBox2d& region, Rng& rng, double gap) {
+  std::vector<PlacedObject> out;
+  std::vector<std::pair<Eigen::Vector2d, double>> circles;  // centre, radius
+  // Largest first (they are the hardest to fit); the result keeps the given order.
+  std::vector<int> order = object_ids;
+  auto radius_of = [&](int id) {
+    const ObjectModel* m = catalog.find(id);
+    return m ? m->bbox.sizes().head<2>().norm() : 0.0;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return radius_of(a) > radius_of(b); });
+  for (int id : order) {
+    const ObjectModel* m = catalog.find(id);
+    if (!m) fail(SRP_E_NOT_FOUND, "scatter: object id " + std::to_string(id) + " not in the catalog");
+    const Eigen::Vector3d size = m->bbox.sizes();
+    const double r = 0.5 * std::hypot(size.x(), size.y());
+    bool placed = false;
+    for (int attempt = 0; attempt < 200 && !placed; ++attempt) {
+      const Eigen::Vector2d c(rng.uniform(region.min().x() + r, region.max().x() - r),
+                              rng.uniform(region.min().y() + r, region.max().y() - r));
+      bool free = true;
+      for (const auto& [oc, orad] : circles) free = free && (c - oc).norm() >= r + orad + gap;
+      if (!free) continue;
+      const double yaw = rng.uniform(-3.14159265358979, 3.14159265358979);
+      PlacedObject p;
+      p.object_id = id;
+      p.table_from_object.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      const Eigen::Vector3d centre = p.table_from_object.linear() * m->bbox.center();
+      p.table_from_object.translation() = Eigen::Vector3d(c.x() - centre.x(), c.y() - centre.y(), -m->bbox.min().z());
+      out.push_back(p);
+      circles.emplace_back(c, r);
+      placed = true;
+    }
+    if (!placed) fail(SRP_E_NO_SOLUTION, "scatter: no free place for object " + std::to_string(id) + " after 200 draws");
+  }
+  std::vector<PlacedObject> in_order;
+  for (int id : object_ids)
+    for (const auto& p : out)
+      if (p.object_id == id) in_order.push_back(p);
+  return in_order;
+}
+
+}  // namespace srp::sim

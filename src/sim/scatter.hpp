@@ -1,0 +1,21 @@
+// Objects standing upright on the table at random, non-overlapping places: the cluttered start of
+// a tray-setting task (the goal comes from a tray scene, the start scatters the same objects).
+#pragma once
+
+#include "model/catalog.hpp"
+#include "sim/rng.hpp"
+#include "sim/scene_gen.hpp"
+
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace srp::sim {
+
+// Each object upright (catalog z up) resting on the table (its lowest vertex at z = 0), random yaw,
+// its bounding circle inside `region` (table x, y) and `gap` clear of the others' (largest objects
+// placed first; the result follows object_ids' order, ids unique). Throws
+// SRP_E_NO_SOLUTION when 200 draws cannot fit an object.
+std::vector<PlacedObject> scatter_upright(const Catalog& catalog, const std::vector<int>& object_ids,
+                                          const Eigen::AlignedBox2d& region, Rng& rng, double gap = 0.02);
+
+}  // namespace srp::sim
