@@ -82,6 +82,10 @@ endif()
 if(SRP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    # C programs (tests/c_*.c) linking the C++ library need UBSan's C++ half (vptr, function checks).
+    add_link_options($<$<LINK_LANGUAGE:C>:-fsanitize-link-c++-runtime> $<$<LINK_LANGUAGE:C>:-lstdc++>)
+  endif()
 endif()
 if(SRP_TSAN)
   if(SRP_SANITIZE)
@@ -139,7 +143,8 @@ add_executable(srp_cli ${SRP_CLI_SOURCES})
 set_target_properties(srp_cli PROPERTIES OUTPUT_NAME srp)
 target_link_libraries(srp_cli PRIVATE srp_internal opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_options(srp_cli PRIVATE ${SRP_WARNINGS})
-target_compile_definitions(srp_cli PRIVATE SRP_DEMO_SCENE="${CMAKE_SOURCE_DIR}/data/demo_scene.json")
+target_compile_definitions(srp_cli PRIVATE SRP_DEMO_SCENE="${CMAKE_SOURCE_DIR}/data/demo_scene.json"
+                                           SRP_ROBOT_CONFIG="${CMAKE_SOURCE_DIR}/data/robots/fetch_like.robot.json")
 
 # ---- Install (README "Bindings and install") --------------------------------------------------
 # libsrp.so (SONAME libsrp.so.0, with the libsrp.so dev symlink), include/srp/srp.h, the CMake package

@@ -43,6 +43,7 @@ std::string category(const std::string& message) {
   if (message.find("no feasible place") != std::string::npos) return "no feasible place";
   if (message.find("motion planning") != std::string::npos) return "no transit path";
   if (message.find("goal relations") != std::string::npos) return "goal not reached in simulation";
+  if (message.find("scatter") != std::string::npos) return "no start scene (scatter)";
   return "task planning";
 }
 
@@ -65,9 +66,15 @@ int main(int argc, char** argv) {
       sim::SceneSpec s = spec;
       s.object_count = rng.uniform_int(4, 6);
       const sim::GeneratedScene goal_scene = sim::generate_scene(catalog, s, rng);
+      // The start: the tray where the goal has it, the other objects scattered upright around it.
       std::vector<int> ids;
-      for (const auto& o : goal_scene.objects) ids.push_back(o.object_id);
-      const auto start = sim::scatter_upright(catalog, ids, Eigen::AlignedBox2d(Eigen::Vector2d(-0.5, -0.38), Eigen::Vector2d(0.5, 0.22)), rng);
+      std::vector<sim::PlacedObject> start;
+      for (const auto& o : goal_scene.objects)
+        if (catalog.find(o.object_id)->support == Support::In && start.empty()) start.push_back(o);
+        else ids.push_back(o.object_id);
+      const auto scattered = sim::scatter_upright(catalog, ids, Eigen::AlignedBox2d(Eigen::Vector2d(-0.5, -0.38), Eigen::Vector2d(0.5, 0.22)),
+                                                  rng, 0.02, start);
+      start.insert(start.end(), scattered.begin(), scattered.end());
       const Scene init = to_scene(start, camera_from_table), goal = to_scene(goal_scene.objects, camera_from_table);
       const motion::TaskPlanner planner = [&](const Scene& from, const std::vector<std::string>& forbidden) {
         scene::RearrangeOptions o;

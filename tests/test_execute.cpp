@@ -2,6 +2,7 @@
 // replanning; a controller that cancels stops cleanly; closed-loop re-perception on the head camera.
 #include "execute/closed_loop.hpp"
 #include "execute/sim_robot.hpp"
+#include "execute/tray_tasks.hpp"
 #include "io/scene_json.hpp"
 #include "model/tableware.hpp"
 #include "motion/task_and_motion.hpp"
@@ -100,4 +101,19 @@ TEST(Execute, ClosedLoopReperceptionMatchesTheExpectedGraph) {
     for (const auto& x : s.observed_relations) rels += x + "; ";
     std::cout << s.action << " " << (s.success ? "ok" : "FAILED " + s.message) << " " << s.seconds << " s  " << rels << "\n";
   }
+}
+
+TEST(Execute, EndToEndTrayTaskFromPerceptionToVerifiedGoal) {
+  // One of the README demo's tasks: goal and start perceived with DIGEST from the head camera,
+  // planned, executed closed loop, the final scene perceived again and checked.
+  const motion::RobotModel robot = motion::load_robot(std::string(SRP_SOURCE_DIR) + "/data/robots/fetch_like.robot.json");
+  const Catalog catalog = make_tableware();
+  const std::vector<execute::TrayTask> tasks = execute::builtin_tray_tasks(catalog, 1);
+  ASSERT_EQ(tasks.size(), 10u);
+  const execute::TrayTaskResult r = execute::run_tray_task(robot, catalog, tasks[1], {});
+  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(r.true_success);
+  EXPECT_GE(r.steps, 6);
+  EXPECT_NE(std::find(r.goal_relations.begin(), r.goal_relations.end(), "bowl on plate"), r.goal_relations.end());
+  EXPECT_TRUE(r.missing.empty());
 }

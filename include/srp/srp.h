@@ -739,8 +739,8 @@ typedef struct srp_execute_options {
   uint32_t struct_size;
   int32_t max_replans;       /* >= 0; 3 */
   int32_t perceive;          /* 0 or 1: re-perceive after each place when the controller observes; 1 */
-  int32_t particles;         /* re-perception, per object; 120 */
-  int32_t iterations;        /* re-perception, per hypothesis; 60 */
+  int32_t particles;         /* re-perception, per object; 200 */
+  int32_t iterations;        /* re-perception, per hypothesis; 120 */
   int32_t threads;           /* re-perception; 0 = all cores; 1 */
   double confirm_distance;   /* metres: an estimate this close to the expected pose confirms it; 0.03 */
 } srp_execute_options;

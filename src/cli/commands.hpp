@@ -11,5 +11,6 @@ int cmd_gen(int argc, char** argv);
 int cmd_eval(int argc, char** argv);
 int cmd_graph(int argc, char** argv);
 int cmd_plan(int argc, char** argv);
+int cmd_tray_demo(int argc, char** argv);
 
 }  // namespace srp::cli

@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(cmd, "eval")) return srp::cli::cmd_eval(argc, argv);
     if (!std::strcmp(cmd, "graph")) return srp::cli::cmd_graph(argc, argv);
     if (!std::strcmp(cmd, "plan")) return srp::cli::cmd_plan(argc, argv);
+    if (!std::strcmp(cmd, "tray-demo")) return srp::cli::cmd_tray_demo(argc, argv);
     std::fprintf(stderr, "srp: unknown command '%s'\n\n%s", cmd, kUsage);
     return 2;
   } catch (const srp::Error& e) {

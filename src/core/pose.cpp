@@ -13,8 +13,10 @@ Pose pose_from_c(const srp_pose& p, const std::string& what) {
   for (int i = 0; i < 4; ++i)
     if (!std::isfinite(p.q[i])) fail(SRP_E_INVALID_ARG, what + ".q[" + std::to_string(i) + "] is not finite");
   Eigen::Quaterniond q(p.q[0], p.q[1], p.q[2], p.q[3]);
-  const double n = q.norm();
-  if (n < 1e-6) fail(SRP_E_INVALID_ARG, what + ".q has norm " + std::to_string(n) + " (< 1e-6)");
+  // stableNorm: components near DBL_MAX must not overflow to inf (which would "normalise" to zero).
+  const double n = q.coeffs().stableNorm();
+  if (!(n >= 1e-6) || !std::isfinite(n))
+    fail(SRP_E_INVALID_ARG, what + ".q has norm " + std::to_string(n) + " (outside 1e-6..DBL_MAX)");
   q.coeffs() /= n;
   Pose pose = Pose::Identity();
   pose.linear() = q.toRotationMatrix();

@@ -142,10 +142,7 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
 
   for (const auto& [key, img] : images) {
     ++report.images;
-    const Camera cam = [&] {
-      Camera c = img.camera.camera;
-      return c;
-    }();
+    const Camera cam = img.camera.camera;
     std::vector<InstanceEval> inst(img.gt.size());
     for (size_t g = 0; g < img.gt.size(); ++g) {
       inst[g].scene_id = key.first, inst[g].im_id = key.second, inst[g].obj_id = img.gt[g].obj_id;

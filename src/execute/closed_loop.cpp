@@ -78,7 +78,7 @@ Scene perceive_expected(const Catalog& catalog, const Observation& obs, const Sc
     observed.objects[i].camera_from_object = *obs.camera_from_table * expected_table_from_camera * expected.objects[i].camera_from_object;
   if (detections.empty()) return observed;
   EstimateOptions o = options;
-  o.mode = PoseMode::ThreeDof;
+  o.mode = PoseMode::ThreeDof;  // upright on the table plane: confirms positions on the table
   o.camera_from_table = obs.camera_from_table;
   const EstimateResult r = estimate_scene(obs.depth, K, catalog, detections, int(detections.size()), o);
   if (r.best_hypothesis < 0) return observed;
@@ -89,10 +89,11 @@ Scene perceive_expected(const Catalog& catalog, const Observation& obs, const Sc
     if (best.objects[k].object_id != observed.objects[size_t(instance)].object_id) continue;
     // An estimate close to the expected pose confirms it (and perception noise must not flip a
     // resting relation); one far from it says the object is elsewhere.
-    const Eigen::Vector3d moved = best.objects[k].camera_from_object.translation() -
-                                  observed.objects[size_t(instance)].camera_from_object.translation();
+    const Pose table_from_camera = obs.camera_from_table->inverse();
+    const Eigen::Vector3d moved = table_from_camera * best.objects[k].camera_from_object.translation() -
+                                  table_from_camera * observed.objects[size_t(instance)].camera_from_object.translation();
     observed.objects[size_t(instance)].score = best.objects[k].score;
-    if (moved.norm() <= confirm_distance) continue;
+    if (moved.head<2>().norm() <= confirm_distance) continue;
     observed.objects[size_t(instance)].camera_from_object = best.objects[k].camera_from_object;
   }
   return observed;

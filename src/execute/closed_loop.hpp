@@ -24,8 +24,8 @@ struct ExecuteOptions {
   double confirm_distance = 0.03;       // metres: see perceive_expected
   motion::ManipulationOptions motion;   // for replanning
   ExecuteOptions() {
-    estimate.particles = 120;
-    estimate.iterations = 60;
+    estimate.particles = 200;
+    estimate.iterations = 120;
     estimate.threads = 1;
   }
 };
@@ -46,10 +46,12 @@ ExecutionReport execute_plan(const motion::RobotModel& robot, const Catalog& cat
                              const ExecuteOptions& options);
 
 // DIGEST re-perception seeded with the expected scene (objects in its camera and table frame):
-// returns the observed scene in the observation's camera. An object whose estimate lies within
-// confirm_distance (metres) of its expected position keeps the expected pose (the estimate
-// confirms it, and perception noise must not flip an on/in relation); one further away takes the
-// estimate (it is not where it was expected).
+// returns the observed scene in the observation's camera. The estimate is 3-DoF (upright on the
+// table plane, x, y, yaw), so it checks where objects stand on the table: an object whose estimate
+// lies within confirm_distance (metres, horizontally) of its expected position keeps the expected
+// pose (confirmed; perception noise must not flip an on/in relation); one further away takes the
+// estimate (it is not where it was expected). A change of height alone (an object fallen off a
+// stack onto the same spot) is not seen.
 Scene perceive_expected(const Catalog& catalog, const Observation& observation, const Scene& expected, const EstimateOptions& options,
                         double confirm_distance);
 

@@ -17,6 +17,7 @@ struct Observation {
   DepthImage depth;                       // metres, 0 = no reading
   Camera camera;
   std::optional<Pose> camera_from_table;  // known from the robot's head kinematics, when it is
+  std::optional<LabelImage> labels;       // simulation only: the true instance per pixel (-1 none)
 };
 
 // One executed step, as reported to the controller and in the execution report.

@@ -159,6 +159,11 @@ std::optional<Observation> SimulatedRobot::observe() {
   o.camera_from_table = w.truth.camera_from_table;
   o.depth = DepthImage(K.width, K.height);
   o.depth.pixels = depth;
+  o.labels = LabelImage(K.width, K.height);
+  const int32_t table_label = int32_t(w.truth.objects.size());
+  for (auto& l : labels)
+    if (l == table_label) l = -1;
+  o.labels->pixels = labels;
   if (w.options.sensor_noise) {
     sim::Rng rng(sim::Rng::derive(w.options.seed, uint64_t(++w.observations)));
     o.depth = sim::simulate_depth(o.depth, K, sim::SensorOptions{}, rng);

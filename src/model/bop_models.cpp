@@ -90,6 +90,8 @@ Catalog load_bop_models(const std::string& directory, const CatalogOptions& opti
     root = json::parse(text.str());
   } catch (const json::parse_error& e) {
     fail(SRP_E_FORMAT, info_path + ": malformed JSON at byte " + std::to_string(e.byte) + ": " + e.what());
+  } catch (const json::exception& e) {  // out_of_range: a number such as 1e999 overflows a double
+    fail(SRP_E_FORMAT, info_path + ": malformed JSON: " + e.what());
   }
   if (!root.is_object()) fail(SRP_E_FORMAT, info_path + ": expected an object keyed by object id");
 

@@ -107,7 +107,10 @@ Mesh load_mesh(const std::string& path, double unit_scale) {
   Assimp::Importer importer;
   // PreTransformVertices bakes the node hierarchy into the vertices (glTF/OBJ scene graphs);
   // JoinIdenticalVertices turns STL's per-face vertices back into a shared, indexed mesh.
-  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices;
+  // ValidateDataStructure runs first and rejects what the importers let through (face indices past
+  // the vertex count in a PLY, say), which the later steps would otherwise read out of bounds.
+  const unsigned flags = aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                         aiProcess_PreTransformVertices;
   const aiScene* scene = importer.ReadFile(path, flags);
   if (!scene) fail(SRP_E_FORMAT, path + ": " + importer.GetErrorString());
 

@@ -65,15 +65,31 @@ std::vector<Pose> place_candidates(CollisionWorld& world, int object, const Plac
     rings(0.25);
   }
   std::vector<Pose> out;
-  if (preferred) out.push_back(*preferred);
+  // Turned by `yaw` about the table's z axis through the object's box centre, moved by (dx, dy).
+  auto turned = [&](const Pose& p, double yaw, double dx, double dy) {
+    const Eigen::Vector3d c = p * model.bbox.center();
+    Pose q = p;
+    q.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * p.linear();
+    q.translation() += c - q * model.bbox.center() + Eigen::Vector3d(dx, dy, 0);
+    return q;
+  };
+  if (preferred) {
+    // The demonstrated pose, then turned (the relation does not fix the yaw, and another yaw may
+    // make the grasp reachable), then nudged by 2 cm.
+    const double d = 0.02;
+    const double nudges[5][2] = {{0, 0}, {d, 0}, {-d, 0}, {0, d}, {0, -d}};
+    for (const auto& n : nudges)
+      for (double yaw : {0.0, kPi / 2, -kPi / 2, kPi, kPi / 4, -kPi / 4, 3 * kPi / 4, -3 * kPi / 4})
+        out.push_back(turned(*preferred, yaw, n[0], n[1]));
+  }
   const double yaws[4] = {0.0, kPi / 2, -kPi / 2, kPi};
   for (double r : radii) {
     const int directions = r < 1e-9 ? 1 : 8;
-    for (int d = 0; d < directions && int(out.size()) < max_candidates; ++d) {
+    for (int d = 0; d < directions && int(out.size()) < max_candidates + (preferred ? 40 : 0); ++d) {
       const double a = 2 * kPi * d / directions;
       const Eigen::Vector2d xy = centre + r * Eigen::Vector2d(std::cos(a), std::sin(a));
       for (double yaw : yaws) {
-        if (int(out.size()) >= max_candidates) break;
+        if (int(out.size()) >= max_candidates + (preferred ? 40 : 0)) break;
         Pose p = Pose::Identity();
         p.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * current.linear();
         // xy is where the object's box centre goes.

@@ -62,7 +62,7 @@ RobotModel load_robot(const std::string& config_path) {
   json doc;
   try {
     doc = json::parse(read_file(config_path, "robot config"));
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
     fail(SRP_E_FORMAT, config_path + ": malformed JSON: " + e.what());
   }
   rd.expect(doc, json::value_t::object, "an object", "(root)");

@@ -32,9 +32,12 @@ TaskMotionPlan plan_task_and_motion(const RobotModel& robot, const Catalog& cata
         out.steps.push_back(step);
       } catch (const Error& e) {
         if (e.code() != SRP_E_NO_SOLUTION) throw;
-        if (out.replans >= max_replans)
+        if (out.replans >= max_replans) {
+          std::string history;
+          for (const auto& n : out.notes) history += "; " + n;
           fail(SRP_E_NO_SOLUTION, "step " + std::to_string(out.steps.size() + 1) + " " + step_text(step) + ": " + e.what() +
-                                      (out.replans ? " (after " + std::to_string(out.replans) + " task-level replans)" : ""));
+                                      (out.replans ? " (after " + std::to_string(out.replans) + " task-level replans" + history + ")" : ""));
+        }
         out.notes.push_back(step_text(step) + ": " + e.what() + " -> replanning without " + last_pick + " first");
         planner.restore(checkpoint);
         out.steps.resize(checkpoint_steps);

@@ -63,7 +63,7 @@ std::vector<Detection> parse_detections_json(const std::string& text, const std:
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
     fail(SRP_E_FORMAT, what + ": not valid JSON (" + e.what() + ")");
   }
   if (!doc.is_object()) fail(SRP_E_FORMAT, what + ": expected a JSON object with \"detections\"");

@@ -121,6 +121,7 @@ EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, con
   }
   if (table) fs.camera_from_table = *table;
   fs.three_dof = options.mode == PoseMode::ThreeDof;
+  fs.free_height = fs.three_dof && options.free_height;
   fs.table_background = table.has_value() && options.table_background;
   res.scene.camera = camera;
   res.scene.camera_from_table = table;

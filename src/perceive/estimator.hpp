@@ -55,6 +55,7 @@ struct EstimateOptions {
   std::optional<Pose> camera_from_table;  // fitted with fit_table_plane when absent (3-DoF: required
                                           // to succeed; 6-DoF: used when a plane is found)
   bool table_background = true;    // render the table plane behind the objects in the likelihood
+  bool free_height = false;        // ThreeDof only: upright with a free height (stacks, containers)
   std::function<bool(double)> progress;   // fraction done in [0, 1]; false = cancel
 };
 

@@ -120,6 +120,8 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
       const Eigen::Matrix3d rz = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       const Eigen::Vector3d rc = rz * centre;
       Eigen::Vector3d tt(st.x() + dir.x() * push - rc.x(), st.y() + dir.y() * push - rc.y(), -model.bbox.min().z());
+      // Free height: the bottom anywhere between the table and the seen point.
+      if (s.free_height) tt.z() += rng.uniform(0.0, std::max(0.0, st.z()));
       Pose table_from_object = Pose::Identity();
       table_from_object.linear() = rz;
       table_from_object.translation() = tt;
@@ -143,7 +145,8 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
       const Eigen::Vector3d c_before = parent.t + parent.q * centre;
       const Eigen::Quaterniond rq(Eigen::AngleAxisd(dyaw, table_up_cam));
       p.q = (rq * parent.q).normalized();
-      const Eigen::Vector3d shift = s.camera_from_table.linear() * Eigen::Vector3d(dx, dy, 0);
+      const double dz = s.free_height ? rng.normal() * sig_t * 0.5 : 0.0;
+      const Eigen::Vector3d shift = s.camera_from_table.linear() * Eigen::Vector3d(dx, dy, dz);
       p.t = c_before + shift - p.q * centre;
     }
     return p;

@@ -43,6 +43,8 @@ struct FilterSettings {
   double ess_fraction = 0.2;       // tempering: keep the effective sample size >= this * N
   LikelihoodParams likelihood;
   bool three_dof = false;          // upright on the table, yaw free (needs camera_from_table)
+  bool free_height = false;        // with three_dof: upright but the height above the table free too
+                                   // (objects stacked on or standing in others: 4-DoF x, y, z, yaw)
   Pose camera_from_table = Pose::Identity();
   bool table_background = false;   // render the table plane (camera_from_table) as background
   // Diffusion, annealed geometrically from *_start to *_end over the iterations. Translation as a

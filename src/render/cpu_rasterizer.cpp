@@ -14,13 +14,18 @@
 //    barycentrics (the edge functions) normalised by their own sum at that pixel, which keeps the
 //    error at float rounding of the result even for slivers (DEPENDENCIES.md: absolute-coordinate
 //    plane equations gave millimetre noise, integer snapping 7 mm).
-// Speed: per-triangle setup dominates (most triangles cover 1-6 px), so vertices are transformed and
-// projected once per item into scratch (AVX2), the triangle loop rejects back faces and empty boxes
-// four at a time (AVX2 doubles, branch-free), triangles with boxes of <= 8 pixels are rasterised
-// four at a time, one per lane, and only larger ones get the per-row loop (4 pixels per step, with
-// the row narrowed to the edge crossings for wide boxes). Measured at 160x120 on the 5 000-triangle
-// sphere of bench_render: scalar setup 69 us, + batch culling ~65, + small-box lanes ~58, + SIMD
-// projection ~50 us (thread CPU time on a heavily loaded 2-core machine; expect less when quiet).
+// Speed: per-triangle setup dominates (most triangles cover 0-6 px), so vertices are transformed and
+// projected once per item into scratch (AVX2), then two passes run over the triangles:
+//  1. cull_triangles, eight at a time in float: a conservative filter (never a decision, see its
+//     comment) that drops the clear back faces and the boxes without a pixel centre, about 80 % of
+//     a typical render's triangles, and packs the rest into a survivor list in mesh order;
+//  2. draw_triangles, four survivors at a time in double: the exact facing and box tests, then
+//     boxes of <= 8 pixels are rasterised four at a time, one per lane, and only larger ones get the
+//     per-row loop (4 pixels per step, the row narrowed to the edge crossings for wide boxes).
+// Vertex data is fetched with plain loads, not vgather (slower on the AMD EPYC measured). History
+// at 160x120 on the 5 000-triangle sphere of bench_render (thread CPU time, loaded 2-core machine):
+// scalar setup 69 us, + batch culling ~65, + small-box lanes ~58, + SIMD projection ~48; + the
+// float culling pass ~42, + loads instead of gathers ~32 us.
 #include "render/cpu_rasterizer.hpp"
 
 #include "core/error.hpp"
@@ -183,10 +188,9 @@ __attribute__((noinline)) void raster_oriented(int width, float* depth, int32_t*
   }
 }
 
-// vgatherdpd with an explicit source (the plain intrinsic leaves it undefined, which GCC warns about).
-inline __m256d gather(const double* base, __m128i idx) {
-  const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
-  return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, idx, all, 8);
+// base[idx[0..3]] with plain loads (faster than vgatherdpd on the machines measured).
+inline __m256d load4(const double* base, const int32_t* idx) {
+  return _mm256_setr_pd(base[idx[0]], base[idx[1]], base[idx[2]], base[idx[3]]);
 }
 
 inline Box pixel_box(double umin, double umax, double vmin, double vmax, int width, int row_begin, int row_end) {
@@ -256,7 +260,8 @@ __attribute__((noinline)) void raster_small(int width, float* depth, int32_t* la
     if (lanes_mask >> k & 1) max_cnt = std::max(max_cnt, int(cnts[k]));
   const __m256d lane_sel = _mm256_castsi256_pd(_mm256_setr_epi64x(-int64_t(lanes_mask & 1), -int64_t(lanes_mask >> 1 & 1),
                                                                   -int64_t(lanes_mask >> 2 & 1), -int64_t(lanes_mask >> 3 & 1)));
-  alignas(32) double zs[4], xs[4], ys[4];
+  alignas(32) double xs[4], ys[4];
+  alignas(16) float zs[4];
   for (int s = 0; s < max_cnt; ++s) {
     const __m256d sv = _mm256_set1_pd(double(s));
     // Box pixel s of each lane: row q = floor(s / w) (s + 0.5 keeps the quotient off integers).
@@ -274,18 +279,19 @@ __attribute__((noinline)) void raster_small(int width, float* depth, int32_t* la
         _mm256_and_pd(_mm256_cmp_pd(wa, ea.thr, _CMP_GE_OQ), _mm256_cmp_pd(wb, eb.thr, _CMP_GE_OQ)),
         _mm256_and_pd(_mm256_cmp_pd(wc, ec.thr, _CMP_GE_OQ),
                       _mm256_and_pd(lane_sel, _mm256_cmp_pd(sv, cnt, _CMP_LT_OQ))));
-    int bits = _mm256_movemask_pd(in);
+    const int bits = _mm256_movemask_pd(in);
     if (bits == 0) continue;
     const __m256d sum = _mm256_add_pd(_mm256_add_pd(wa, wb), wc);
     const __m256d den = _mm256_fmadd_pd(wa, b.iz0, _mm256_fmadd_pd(wb, b.iz2, _mm256_mul_pd(wc, b.iz1)));
-    _mm256_store_pd(zs, _mm256_div_pd(sum, den));
+    _mm_store_ps(zs, _mm256_cvtpd_ps(_mm256_div_pd(sum, den)));
     _mm256_store_pd(xs, px);
     _mm256_store_pd(ys, py);
-    while (bits) {
-      const int k = __builtin_ctz(unsigned(bits));
-      bits &= bits - 1;
-      const size_t i = size_t(ys[k]) * size_t(width) + size_t(xs[k]);
-      const float zf = float(zs[k]);
+    int todo = bits;
+    while (todo) {
+      const int k = __builtin_ctz(unsigned(todo));
+      todo &= todo - 1;
+      const size_t i = size_t(int64_t(ys[k])) * size_t(width) + size_t(int64_t(xs[k]));
+      const float zf = zs[k];
       const float cur = depth[i];
       if ((cur == 0.0f || zf < cur) && zf <= DepthRenderer::far_plane) {
         depth[i] = zf;
@@ -304,6 +310,7 @@ void Rasterizer::project_vertices(const Target& t, const RenderItem& item) {
     cx_.resize(n);
     cy_.resize(n);
     cz_.resize(n);
+    uvf_.resize(2 * n);
     u_.resize(n);
     v_.resize(n);
     iz_.resize(n);
@@ -332,7 +339,8 @@ void Rasterizer::project_vertices(const Target& t, const RenderItem& item) {
   const __m256d grid = _mm256_set1_pd(kGrid), inv_grid = _mm256_set1_pd(kInvGrid);
   const __m256d cxv = _mm256_set1_pd(cxq), cyv = _mm256_set1_pd(cyq), oned = _mm256_set1_pd(1.0);
   const __m256d nan = _mm256_set1_pd(std::numeric_limits<double>::quiet_NaN());
-  const auto project4 = [&](const float* X4, const float* Y4, const float* Z4, double* u4, double* v4, double* iz4) {
+  const auto project4 = [&](const float* X4, const float* Y4, const float* Z4, double* u4, double* v4, double* iz4,
+                            float* uv8) {
     const __m128 X = _mm_loadu_ps(X4), Y = _mm_loadu_ps(Y4), Z = _mm_loadu_ps(Z4);
     const __m128 zc = _mm_max_ps(Z, nearv);  // a NaN Z gives near (finite, unused: clipped below)
     const __m128 inv = _mm_div_ps(onef, zc);
@@ -343,25 +351,35 @@ void Rasterizer::project_vertices(const Target& t, const RenderItem& item) {
     const __m256d v = _mm256_add_pd(_mm256_mul_pd(_mm256_round_pd(_mm256_mul_pd(b, grid), rnd), inv_grid), cyv);
     // Z < near or NaN: clipped.
     const __m256d clip = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm_castps_si128(_mm_cmpnge_ps(Z, nearv))));
-    _mm256_storeu_pd(u4, _mm256_blendv_pd(u, nan, clip));
+    const __m256d uc = _mm256_blendv_pd(u, nan, clip);
+    _mm256_storeu_pd(u4, uc);
     _mm256_storeu_pd(v4, v);
+    // The culling pass's copy, (u, v) pairs rounded to float: a monotone map (see cull_triangles).
+    const __m128 uf = _mm256_cvtpd_ps(uc), vf = _mm256_cvtpd_ps(v);
+    _mm_storeu_ps(uv8, _mm_unpacklo_ps(uf, vf));
+    _mm_storeu_ps(uv8 + 4, _mm_unpackhi_ps(uf, vf));
     _mm256_storeu_pd(iz4, _mm256_div_pd(oned, _mm256_cvtps_pd(zc)));
   };
   size_t i = 0;
-  for (; i + 4 <= n; i += 4) project4(ox + i, oy + i, oz + i, u_.data() + i, v_.data() + i, iz_.data() + i);
+  for (; i + 4 <= n; i += 4)
+    project4(ox + i, oy + i, oz + i, u_.data() + i, v_.data() + i, iz_.data() + i, uvf_.data() + 2 * i);
   if (i < n) {
     float X4[4] = {0, 0, 0, 0}, Y4[4] = {0, 0, 0, 0}, Z4[4] = {1, 1, 1, 1};
     double u4[4], v4[4], iz4[4];
+    float uv8[8];
     for (size_t k = i; k < n; ++k) X4[k - i] = ox[k], Y4[k - i] = oy[k], Z4[k - i] = oz[k];
-    project4(X4, Y4, Z4, u4, v4, iz4);
-    for (size_t k = i; k < n; ++k) u_[k] = u4[k - i], v_[k] = v4[k - i], iz_[k] = iz4[k - i];
+    project4(X4, Y4, Z4, u4, v4, iz4, uv8);
+    for (size_t k = i; k < n; ++k) {
+      u_[k] = u4[k - i], v_[k] = v4[k - i], iz_[k] = iz4[k - i];
+      uvf_[2 * k] = uv8[2 * (k - i)], uvf_[2 * k + 1] = uv8[2 * (k - i) + 1];
+    }
   }
 }
 
 // A triangle with a vertex nearer than the near plane: Sutherland-Hodgman against z = near in the
 // camera frame, then a fan of at most two triangles. Intersections are computed from the endpoint
 // with the smaller vertex index so that neighbouring triangles get the same new vertex.
-void Rasterizer::draw_clipped(const Target& t, const uint32_t idx[3], int32_t label) {
+void Rasterizer::draw_clipped(const Target& t, const uint32_t idx[3], int32_t label) const {
   const double near = DepthRenderer::near_plane;
   double pu[4], pv[4], piz[4];
   int n = 0;
@@ -393,40 +411,157 @@ void Rasterizer::draw_clipped(const Target& t, const uint32_t idx[3], int32_t la
   }
 }
 
-// The triangle loop. Four triangles at a time (double lanes, so that the decisions are the exact
-// ones): gather their projected vertices, test facing and box emptiness, then set up and rasterise
-// only the survivors. Most triangles of a typical render are back faces or cover no pixel centre,
-// and deciding that branch-free for four at once is what makes small renders fast.
-void Rasterizer::draw_triangles(const Target& t, const RenderItem& item) {
+namespace {
+
+// Left-packing of 8 lanes: for a lane mask, the indices of its set lanes in order, a nibble each
+// (AVX2 has no compress-store; this plus vpermd is its usual stand-in).
+struct PackTable {
+  uint32_t v[256];
+  constexpr PackTable() : v() {
+    for (int m = 0; m < 256; ++m) {
+      uint32_t p = 0;
+      int n = 0;
+      for (int k = 0; k < 8; ++k)
+        if (m >> k & 1) p |= uint32_t(k) << (4 * n++);
+      v[m] = p;
+    }
+  }
+};
+constexpr PackTable kPack;
+
+inline __m256i pack_permutation(int mask) {
+  const __m256i shifts = _mm256_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28);
+  return _mm256_and_si256(_mm256_srlv_epi32(_mm256_set1_epi32(int(kPack.v[mask])), shifts), _mm256_set1_epi32(15));
+}
+
+// The vertex indices of 8 packed triangles (24 uint32 at p) as three vectors, one per corner:
+// corner c of triangle k sits at 3k + c, and for each corner the 8 positions fall in 8 distinct
+// lanes of the three loads, so two blends and one permutation gather them.
+inline void load_triangles8(const int32_t* p, __m256i& i0, __m256i& i1, __m256i& i2) {
+  const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+  const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 8));
+  const __m256i c = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 16));
+  // Corner 0 = positions 0,3,..,21: a0 a3 a6 | b1 b4 b7 | c2 c5.
+  const __m256i x0 = _mm256_blend_epi32(_mm256_blend_epi32(a, b, 0x92), c, 0x24);
+  // Corner 1 = 1,4,..,22: a1 a4 a7 | b2 b5 | c0 c3 c6.
+  const __m256i x1 = _mm256_blend_epi32(_mm256_blend_epi32(a, b, 0x24), c, 0x49);
+  // Corner 2 = 2,5,..,23: a2 a5 | b0 b3 b6 | c1 c4 c7.
+  const __m256i x2 = _mm256_blend_epi32(_mm256_blend_epi32(a, b, 0x49), c, 0x92);
+  i0 = _mm256_permutevar8x32_epi32(x0, _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5));
+  i1 = _mm256_permutevar8x32_epi32(x1, _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6));
+  i2 = _mm256_permutevar8x32_epi32(x2, _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7));
+}
+
+// Corner c of 8 packed triangles at p: the float (u, v) pairs of their vertices, as u and v
+// vectors. Plain 64-bit loads beat vgatherdpd here (measured: 3-4 us of 39 per 160x120 render);
+// loading triangles (0, 1, 4, 5) and (2, 3, 6, 7) makes the in-lane shuffles return natural order.
+inline void load_uv8(const double* uv, const int32_t* p, int c, __m256& u, __m256& v) {
+  const auto at = [&](int k) { return uv[p[3 * k + c]]; };
+  const __m256 lo = _mm256_castpd_ps(_mm256_setr_pd(at(0), at(1), at(4), at(5)));
+  const __m256 hi = _mm256_castpd_ps(_mm256_setr_pd(at(2), at(3), at(6), at(7)));
+  u = _mm256_shuffle_ps(lo, hi, _MM_SHUFFLE(2, 0, 2, 0));
+  v = _mm256_shuffle_ps(lo, hi, _MM_SHUFFLE(3, 1, 3, 1));
+}
+
+}  // namespace
+
+// The culling pass: eight triangles at a time in float, keeping (in mesh order) every triangle
+// that may be a front face with a pixel centre in its box or that needs clipping. It is a
+// conservative filter in front of the exact double tests of draw_triangles, never a decision:
+//  - Box: uf = float(u) is rounding to nearest, which is monotone and exact on the integers of
+//    the image, so every pixel centre inside the exact box is inside the float box too.
+//  - Facing: the float area differs from the double one by at most ~2^-20 M E + 2^-43 M^2 (M the
+//    largest |u|, |v|, E the box extent: vertex rounding 2^-24 M, differences, two products and a
+//    subtraction); only triangles whose float area exceeds 2^-18 M E + 2^-36 M^2 are dropped as
+//    back faces, so the double area of each is positive.
+//  - A NaN area marks a vertex behind the near plane (u = NaN): kept for the clipping path.
+// Most triangles of a render are back faces or miss every pixel centre, so this pass decides most
+// of them at a quarter of the exact pass's cost per triangle.
+size_t Rasterizer::cull_triangles(const Target& t, const RenderItem& item) {
   const Mesh& mesh = *item.mesh;
   const size_t n = mesh.triangles.size();
+  if (s0_.size() < n + 8) {  // 8 lanes of slack for the packed stores and the exact pass's tail
+    s0_.resize(n + 8);
+    s1_.resize(n + 8);
+    s2_.resize(n + 8);
+  }
   const int32_t* tri = reinterpret_cast<const int32_t*>(mesh.triangles.data());  // 3 packed uint32
+  const double* uv = reinterpret_cast<const double*>(uvf_.data());  // loaded as 64-bit (u, v) pairs
+  int32_t* s0 = s0_.data();
+  int32_t* s1 = s1_.data();
+  int32_t* s2 = s2_.data();
+  const __m256 xmin = _mm256_setzero_ps(), xmax = _mm256_set1_ps(float(t.width - 1));
+  const __m256 ymin = _mm256_set1_ps(float(t.row_begin)), ymax = _mm256_set1_ps(float(t.row_end - 1));
+  const __m256 tol_me = _mm256_set1_ps(0x1p-18f), tol_mm = _mm256_set1_ps(0x1p-36f);
+  const __m256 sign = _mm256_set1_ps(-0.0f);
+  size_t kept = 0;
+  int32_t tail[24];
+  for (size_t first = 0; first < n; first += 8) {
+    const size_t count = std::min<size_t>(8, n - first);
+    const int32_t* p = tri + 3 * first;
+    if (count < 8) {  // the tail: repeat the last triangle in the unused lanes (masked out below)
+      for (size_t k = 0; k < 8; ++k)
+        for (int c = 0; c < 3; ++c) tail[3 * k + c] = tri[3 * (first + std::min(k, count - 1)) + c];
+      p = tail;
+    }
+    __m256i i0, i1, i2;
+    load_triangles8(p, i0, i1, i2);
+    __m256 u0, u1, u2, v0, v1, v2;
+    load_uv8(uv, p, 0, u0, v0);
+    load_uv8(uv, p, 1, u1, v1);
+    load_uv8(uv, p, 2, u2, v2);
+    const __m256 umin = _mm256_min_ps(u0, _mm256_min_ps(u1, u2)), umax = _mm256_max_ps(u0, _mm256_max_ps(u1, u2));
+    const __m256 vmin = _mm256_min_ps(v0, _mm256_min_ps(v1, v2)), vmax = _mm256_max_ps(v0, _mm256_max_ps(v1, v2));
+    const __m256 xlo = _mm256_max_ps(_mm256_ceil_ps(umin), xmin), xhi = _mm256_min_ps(_mm256_floor_ps(umax), xmax);
+    const __m256 ylo = _mm256_max_ps(_mm256_ceil_ps(vmin), ymin), yhi = _mm256_min_ps(_mm256_floor_ps(vmax), ymax);
+    const __m256 has_px = _mm256_and_ps(_mm256_cmp_ps(xlo, xhi, _CMP_LE_OQ), _mm256_cmp_ps(ylo, yhi, _CMP_LE_OQ));
+    const __m256 area = _mm256_fmsub_ps(_mm256_sub_ps(u1, u0), _mm256_sub_ps(v2, v0),
+                                        _mm256_mul_ps(_mm256_sub_ps(v1, v0), _mm256_sub_ps(u2, u0)));
+    const __m256 m = _mm256_max_ps(_mm256_max_ps(umax, _mm256_xor_ps(umin, sign)),
+                                   _mm256_max_ps(vmax, _mm256_xor_ps(vmin, sign)));
+    const __m256 e = _mm256_max_ps(_mm256_sub_ps(umax, umin), _mm256_sub_ps(vmax, vmin));
+    const __m256 tol = _mm256_mul_ps(m, _mm256_fmadd_ps(tol_me, e, _mm256_mul_ps(tol_mm, m)));
+    const __m256 back = _mm256_cmp_ps(area, tol, _CMP_GT_OQ);
+    const __m256 clip = _mm256_cmp_ps(area, area, _CMP_UNORD_Q);
+    const __m256 keep = _mm256_or_ps(clip, _mm256_andnot_ps(back, has_px));
+    // Stored unconditionally (branch-free: whether a batch keeps anything is unpredictable).
+    const int mask = _mm256_movemask_ps(keep) & ((1 << count) - 1);
+    const __m256i perm = pack_permutation(mask);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(s0 + kept), _mm256_permutevar8x32_epi32(i0, perm));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(s1 + kept), _mm256_permutevar8x32_epi32(i1, perm));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(s2 + kept), _mm256_permutevar8x32_epi32(i2, perm));
+    kept += size_t(__builtin_popcount(unsigned(mask)));
+  }
+  // The exact pass's tail: repeat the last survivor in its unused lanes (masked out there; the
+  // arrays have slack). Done here so that draw_triangles only reads the scratch.
+  for (size_t k = kept; kept > 0 && k % 4 != 0; ++k) {
+    s0_[k] = s0_[kept - 1];
+    s1_[k] = s1_[kept - 1];
+    s2_[k] = s2_[kept - 1];
+  }
+  return kept;
+}
+
+// The exact pass over the culling pass's survivors, four at a time (double lanes, so that the
+// decisions are the exact ones): test facing and box emptiness, then set up and rasterise. Within
+// one item the drawing order does not matter (every triangle carries the item's label and equal
+// depths tie to the same bytes), so the survivors' grouping, which depends on the band, cannot
+// change the result.
+void Rasterizer::draw_triangles(const Target& t, const RenderItem& item, size_t n) const {
   const double* u = u_.data();
   const double* v = v_.data();
   const double* iz = iz_.data();
-  const __m128i stride = _mm_setr_epi32(0, 3, 6, 9);
+  const int32_t* s0 = s0_.data();
+  const int32_t* s1 = s1_.data();
+  const int32_t* s2 = s2_.data();
   const __m256d xmin = _mm256_setzero_pd(), xmax = _mm256_set1_pd(double(t.width - 1));
   const __m256d ymin = _mm256_set1_pd(double(t.row_begin)), ymax = _mm256_set1_pd(double(t.row_end - 1));
-  alignas(32) int32_t idx[3][4];
   alignas(32) double bx[4][4];  // xlo, xhi, ylo, yhi per lane
   for (size_t first = 0; first < n; first += 4) {
     const size_t count = std::min<size_t>(4, n - first);
-    __m128i i0, i1, i2;
-    if (count == 4) {
-      const int32_t* p = tri + 3 * first;
-      i0 = _mm_i32gather_epi32(p, stride, 4);
-      i1 = _mm_i32gather_epi32(p + 1, stride, 4);
-      i2 = _mm_i32gather_epi32(p + 2, stride, 4);
-    } else {  // the tail: repeat the last triangle in the unused lanes (masked out below)
-      int32_t tmp[3][4];
-      for (int k = 0; k < 4; ++k)
-        for (int c = 0; c < 3; ++c) tmp[c][k] = tri[3 * (first + std::min<size_t>(size_t(k), count - 1)) + c];
-      i0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(tmp[0]));
-      i1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(tmp[1]));
-      i2 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(tmp[2]));
-    }
-    const __m256d u0 = gather(u, i0), u1 = gather(u, i1), u2 = gather(u, i2);
-    const __m256d v0 = gather(v, i0), v1 = gather(v, i1), v2 = gather(v, i2);
+    const int32_t *j0 = s0 + first, *j1 = s1 + first, *j2 = s2 + first;
+    const __m256d u0 = load4(u, j0), u1 = load4(u, j1), u2 = load4(u, j2);
+    const __m256d v0 = load4(v, j0), v1 = load4(v, j1), v2 = load4(v, j2);
     const __m256d area = _mm256_sub_pd(_mm256_mul_pd(_mm256_sub_pd(u1, u0), _mm256_sub_pd(v2, v0)),
                                        _mm256_mul_pd(_mm256_sub_pd(v1, v0), _mm256_sub_pd(u2, u0)));
     const __m256d front = _mm256_cmp_pd(area, _mm256_setzero_pd(), _CMP_LT_OQ);
@@ -448,15 +583,12 @@ void Rasterizer::draw_triangles(const Target& t, const RenderItem& item) {
     if (small) {
       Batch bt;
       bt.u0 = u0, bt.u1 = u1, bt.u2 = u2, bt.v0 = v0, bt.v1 = v1, bt.v2 = v2;
-      bt.iz0 = gather(iz, i0), bt.iz1 = gather(iz, i1), bt.iz2 = gather(iz, i2);
+      bt.iz0 = load4(iz, j0), bt.iz1 = load4(iz, j1), bt.iz2 = load4(iz, j2);
       bt.xlo = xlo, bt.xhi = xhi, bt.ylo = ylo, bt.yhi = yhi;
       raster_small(t.width, t.depth, t.labels, bt, small, item.label);
       draw_bits &= ~small;
       if ((draw_bits | clipped) == 0) continue;
     }
-    _mm_store_si128(reinterpret_cast<__m128i*>(idx[0]), i0);
-    _mm_store_si128(reinterpret_cast<__m128i*>(idx[1]), i1);
-    _mm_store_si128(reinterpret_cast<__m128i*>(idx[2]), i2);
     _mm256_store_pd(bx[0], xlo);
     _mm256_store_pd(bx[1], xhi);
     _mm256_store_pd(bx[2], ylo);
@@ -465,7 +597,7 @@ void Rasterizer::draw_triangles(const Target& t, const RenderItem& item) {
       const int k = __builtin_ctz(unsigned(draw_bits));
       draw_bits &= draw_bits - 1;
       // Positive-area order (0, 2, 1), see fill_triangle.
-      const uint32_t a = uint32_t(idx[0][k]), b = uint32_t(idx[2][k]), c = uint32_t(idx[1][k]);
+      const uint32_t a = uint32_t(j0[k]), b = uint32_t(j2[k]), c = uint32_t(j1[k]);
       const double ou[3] = {u[a], u[b], u[c]}, ov[3] = {v[a], v[b], v[c]}, oiz[3] = {iz[a], iz[b], iz[c]};
       raster_oriented(t.width, t.depth, t.labels, ou, ov, oiz, Box{bx[0][k], bx[1][k], bx[2][k], bx[3][k]},
                       item.label);
@@ -473,15 +605,14 @@ void Rasterizer::draw_triangles(const Target& t, const RenderItem& item) {
     while (clipped) {
       const int k = __builtin_ctz(unsigned(clipped));
       clipped &= clipped - 1;
-      const uint32_t tri_idx[3] = {uint32_t(idx[0][k]), uint32_t(idx[1][k]), uint32_t(idx[2][k])};
+      const uint32_t tri_idx[3] = {uint32_t(j0[k]), uint32_t(j1[k]), uint32_t(j2[k])};
       draw_clipped(t, tri_idx, item.label);
     }
   }
 }
 
-void Rasterizer::rasterize(const Camera& camera, const RenderItem* items, size_t count, float* depth,
-                           int32_t* labels, int row_begin, int row_end) {
-  if (count == 0) return;
+Rasterizer::Target Rasterizer::make_target(const Camera& camera, const RenderItem* items, size_t count,
+                                           float* depth, int32_t* labels, int row_begin, int row_end) {
   if (!items) fail(SRP_E_INVALID_ARG, "Rasterizer::rasterize: items is null");
   if (!depth) fail(SRP_E_INVALID_ARG, "Rasterizer::rasterize: depth buffer is null");
   if (camera.width <= 0 || camera.height <= 0)
@@ -494,8 +625,9 @@ void Rasterizer::rasterize(const Camera& camera, const RenderItem* items, size_t
     fail(SRP_E_INVALID_ARG, "Rasterizer::rasterize: rows [" + std::to_string(row_begin) + ", " +
                                 std::to_string(row_end) + ") outside the image height " +
                                 std::to_string(camera.height));
-  if (row_begin == row_end) return;
-
+  for (size_t i = 0; i < count; ++i)
+    if (!items[i].mesh)
+      fail(SRP_E_INVALID_ARG, "Rasterizer::rasterize: items[" + std::to_string(i) + "].mesh is null");
   Target t;
   t.fx = float(camera.fx);
   t.fy = float(camera.fy);
@@ -507,50 +639,82 @@ void Rasterizer::rasterize(const Camera& camera, const RenderItem* items, size_t
   t.row_end = row_end;
   t.depth = depth;
   t.labels = labels;
+  return t;
+}
+
+size_t Rasterizer::prepare(const Target& t, const RenderItem& item) {
+  if (item.mesh->triangles.empty()) return 0;
+  project_vertices(t, item);
+  return cull_triangles(t, item);
+}
+
+void Rasterizer::rasterize(const Camera& camera, const RenderItem* items, size_t count, float* depth,
+                           int32_t* labels, int row_begin, int row_end) {
+  if (count == 0) return;
+  const Target t = make_target(camera, items, count, depth, labels, row_begin, row_end);
+  if (row_begin == row_end) return;
   for (size_t i = 0; i < count; ++i) {
-    const RenderItem& item = items[i];
-    if (!item.mesh)
-      fail(SRP_E_INVALID_ARG, "Rasterizer::rasterize: items[" + std::to_string(i) + "].mesh is null");
-    if (item.mesh->triangles.empty()) continue;
-    project_vertices(t, item);
-    draw_triangles(t, item);
+    const size_t survivors = prepare(t, items[i]);
+    if (survivors > 0) draw_triangles(t, items[i], survivors);
   }
 }
 
-CpuRenderer::CpuRenderer(int threads)
-    : pool_(std::make_unique<ThreadPool>(threads)), rasterizers_(size_t(pool_->size())) {}
+CpuRenderer::CpuRenderer(int threads) : pool_(std::make_unique<ThreadPool>(threads)), rasterizers_(1) {}
 
 CpuRenderer::~CpuRenderer() = default;
+
+// When to wake the pool. Bands split the per-pixel work, but each band re-runs the exact pass's
+// tests over every survivor of the culling, and waking a worker costs ~10 us on a quiet machine,
+// far more on a busy one. So only images of at least kParallelMinPixels whose survivors are few
+// next to their pixels (<= 1 per kParallelPixelsPerSurvivor) are banded. Measured on a loaded
+// 2-core machine (bench_render, 2 threads vs 1): 160x120 and 320x240 renders were slower for
+// every mesh; at 640x480 the LM-O driller (25 306 triangles, 9 719 survivors) was 30 % slower,
+// the 5 000-triangle sphere (2 198 survivors) 5-10 %, the 1 000- and 300-triangle meshes 0-7 %.
+constexpr int64_t kParallelMinPixels = 150000;
+constexpr int64_t kParallelPixelsPerSurvivor = 64;
 
 void CpuRenderer::render(const Camera& camera, const RenderItem* items, size_t count, float* depth,
                          int32_t* labels) {
   if (count == 0) return;
   const int threads = pool_->size();
-  if (threads == 1 || camera.height < 2) {
+  if (threads == 1 || camera.height < 2 || int64_t(camera.width) * int64_t(camera.height) < kParallelMinPixels) {
     rasterizers_[0].rasterize(camera, items, count, depth, labels);
     return;
   }
-  // Row bands, two per thread so that a busy band does not leave a thread idle for long. Each band
-  // re-projects the vertices (cheap next to rasterising); per-pixel results do not depend on the
-  // band, so any thread count gives the same bytes.
-  const int bands = std::min(camera.height, 2 * threads);
+  // Project and cull every item once, on this thread, over the whole image (one Rasterizer's
+  // scratch per item); the row bands, one per thread (two per thread measured slower), then run
+  // only the exact pass over the shared survivors, each clipping the boxes to its rows. Per-pixel
+  // results and the set of triangles drawn in a row do not depend on the band (and the order within
+  // an item does not matter, see draw_triangles), so any thread count gives the same bytes.
+  const Rasterizer::Target full = Rasterizer::make_target(camera, items, count, depth, labels, 0, camera.height);
+  if (rasterizers_.size() < count) rasterizers_.resize(count);
+  survivors_.resize(count);
+  size_t total = 0;
+  for (size_t i = 0; i < count; ++i) total += survivors_[i] = rasterizers_[i].prepare(full, items[i]);
+  if (total == 0) return;
+  if (int64_t(total) * kParallelPixelsPerSurvivor > int64_t(camera.width) * int64_t(camera.height)) {
+    for (size_t i = 0; i < count; ++i)  // what rasterize() would do, without preparing again
+      if (survivors_[i] > 0) rasterizers_[i].draw_triangles(full, items[i], survivors_[i]);
+    return;
+  }
   struct Job {
-    const Camera* camera;
+    const Rasterizer::Target* full;
     const RenderItem* items;
     size_t count;
-    float* depth;
-    int32_t* labels;
+    const std::vector<Rasterizer>* rasterizers;
+    const std::vector<size_t>* survivors;
     int bands;
-    std::vector<Rasterizer>* rasterizers;
-  } job{&camera, items, count, depth, labels, bands, &rasterizers_};
+  } job{&full, items, count, &rasterizers_, &survivors_, std::min(camera.height, threads)};
   const Job* jp = &job;  // one pointer keeps the std::function in its small buffer (no allocation)
-  pool_->parallel_for(size_t(bands), 1, [jp](size_t begin, size_t end, int slot) {
+  pool_->parallel_for(size_t(job.bands), 1, [jp](size_t begin, size_t end, int) {
     for (size_t b = begin; b < end; ++b) {
-      const int h = jp->camera->height;
-      const int r0 = int(int64_t(h) * int64_t(b) / jp->bands);
-      const int r1 = int(int64_t(h) * int64_t(b + 1) / jp->bands);
-      (*jp->rasterizers)[size_t(slot)].rasterize(*jp->camera, jp->items, jp->count, jp->depth,
-                                                  jp->labels, r0, r1);
+      Rasterizer::Target band = *jp->full;
+      band.row_begin = int(int64_t(band.height) * int64_t(b) / jp->bands);
+      band.row_end = int(int64_t(band.height) * int64_t(b + 1) / jp->bands);
+      if (band.row_begin == band.row_end) continue;
+      for (size_t i = 0; i < jp->count; ++i)
+        if ((*jp->survivors)[i] > 0)
+          (*jp->rasterizers)[i].draw_triangles(band, jp->items[i], (*jp->survivors)[i]);
     }
   });
 }

@@ -7,22 +7,39 @@
 
 namespace srp::sim {
 
+namespace {
+
+// Largest horizontal distance of a vertex from the box centre's vertical axis (upright object).
+double footprint_radius(const ObjectModel& m) {
+  double r = 0;
+  const Eigen::Vector2d c = m.bbox.center().head<2>();
+  for (const auto& v : m.mesh_at_lod(1).vertices) r = std::max(r, (v.head<2>().cast<double>() - c).norm());
+  return r;
+}
+
+}  // namespace
+
 std::vector<PlacedObject> scatter_upright(const Catalog& catalog, const std::vector<int>& object_ids,
-                                          const Eigen::AlignedBox2d& region, Rng& rng, double gap) {
+                                          const Eigen::AlignedBox2d& region, Rng& rng, double gap,
+                                          const std::vector<PlacedObject>& keep_clear) {
   std::vector<PlacedObject> out;
   std::vector<std::pair<Eigen::Vector2d, double>> circles;  // centre, radius
+  for (const auto& k : keep_clear) {
+    const ObjectModel* m = catalog.find(k.object_id);
+    if (!m) fail(SRP_E_NOT_FOUND, "scatter: object id " + std::to_string(k.object_id) + " not in the catalog");
+    circles.emplace_back((k.table_from_object * m->bbox.center()).head<2>(), footprint_radius(*m));
+  }
   // Largest first (they are the hardest to fit); the result keeps the given order.
   std::vector<int> order = object_ids;
   auto radius_of = [&](int id) {
     const ObjectModel* m = catalog.find(id);
-    return m ? m->bbox.sizes().head<2>().norm() : 0.0;
+    return m ? footprint_radius(*m) : 0.0;
   };
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return radius_of(a) > radius_of(b); });
   for (int id : order) {
     const ObjectModel* m = catalog.find(id);
     if (!m) fail(SRP_E_NOT_FOUND, "scatter: object id " + std::to_string(id) + " not in the catalog");
-    const Eigen::Vector3d size = m->bbox.sizes();
-    const double r = 0.5 * std::hypot(size.x(), size.y());
+    const double r = footprint_radius(*m);
     bool placed = false;
     for (int attempt = 0; attempt < 200 && !placed; ++attempt) {
       const Eigen::Vector2d c(rng.uniform(region.min().x() + r, region.max().x() - r),

@@ -15,7 +15,9 @@ namespace srp::sim {
 // its bounding circle inside `region` (table x, y) and `gap` clear of the others' (largest objects
 // placed first; the result follows object_ids' order, ids unique). Throws
 // SRP_E_NO_SOLUTION when 200 draws cannot fit an object.
+// `keep_clear`: objects already on the table that the scattered ones must also stay clear of.
 std::vector<PlacedObject> scatter_upright(const Catalog& catalog, const std::vector<int>& object_ids,
-                                          const Eigen::AlignedBox2d& region, Rng& rng, double gap = 0.02);
+                                          const Eigen::AlignedBox2d& region, Rng& rng, double gap = 0.02,
+                                          const std::vector<PlacedObject>& keep_clear = {});
 
 }  // namespace srp::sim

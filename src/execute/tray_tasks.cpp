@@ -1,0 +1,155 @@
+#include "execute/tray_tasks.hpp"
+
+#include "core/error.hpp"
+#include "scene/rearrange.hpp"
+#include "sim/scatter.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+namespace srp::execute {
+
+namespace {
+
+enum Id { kTray = 1, kPlate = 2, kBowl = 3, kMug = 4, kCup = 5, kCan = 6, kBox = 7 };
+
+sim::PlacedObject at(int id, double x, double y, double z, double yaw = 0) {
+  sim::PlacedObject p;
+  p.object_id = id;
+  p.table_from_object.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  p.table_from_object.translation() = Eigen::Vector3d(x, y, z);
+  return p;
+}
+
+Scene scene_of(const std::vector<sim::PlacedObject>& objects) {
+  Scene s;
+  s.camera = Camera{572.4114, 573.57043, 325.2611, 242.04899, 640, 480};
+  s.camera_from_table = Pose::Identity();  // replaced by the head camera in the simulator
+  for (const auto& o : objects) s.objects.push_back({o.object_id, o.table_from_object, 1.0});
+  return s;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+std::vector<TrayTask> builtin_tray_tasks(const Catalog& catalog, uint64_t seed) {
+  const double floor = 0.005, well = 0.005, pi = 3.14159265358979;
+  // The tray stands at (0, 0.05); heights: its floor is 5 mm thick, the plate's well 5 mm deep.
+  const std::vector<std::pair<std::string, std::vector<sim::PlacedObject>>> goals = {
+      {"bowl-on-plate-mug-near",
+       {at(kTray, 0, 0.05, 0), at(kPlate, -0.06, 0.05, floor), at(kBowl, -0.06, 0.05, floor + well), at(kMug, 0.11, 0.05, floor, pi)}},
+      {"cup-on-plate-can-near",
+       {at(kTray, 0, 0.05, 0), at(kPlate, -0.06, 0.05, floor), at(kCup, -0.06, 0.05, floor + well), at(kCan, 0.12, 0.05, floor)}},
+      {"mug-on-box-cup-near",
+       {at(kTray, 0, 0.05, 0), at(kBox, -0.07, 0.05, floor, pi / 2), at(kMug, -0.07, 0.05, floor + 0.06), at(kCup, 0.12, 0.05, floor)}},
+      {"bowl-and-cup-in-tray-can-aside",
+       {at(kTray, 0, 0.05, 0), at(kBowl, -0.07, 0.05, floor), at(kCup, 0.10, 0.05, floor), at(kCan, 0.33, -0.05, 0)}},
+      {"mug-on-plate-box-aside",
+       {at(kTray, 0, 0.05, 0), at(kPlate, 0.0, 0.05, floor), at(kMug, 0.0, 0.05, floor + well, pi / 2), at(kBox, -0.34, -0.1, 0)}},
+  };
+  std::vector<TrayTask> tasks;
+  for (size_t g = 0; g < goals.size(); ++g)
+    for (int s = 0; s < 2; ++s) {
+      TrayTask t;
+      t.name = goals[g].first + "/start-" + std::to_string(s + 1);
+      t.goal = goals[g].second;
+      std::vector<int> ids;
+      for (const auto& o : t.goal)
+        if (o.object_id != kTray) ids.push_back(o.object_id);
+      sim::Rng rng(sim::Rng::derive(seed, uint64_t(g * 2 + size_t(s))));
+      const std::vector<sim::PlacedObject> tray{t.goal.front()};
+      const auto scattered = sim::scatter_upright(catalog, ids, Eigen::AlignedBox2d(Eigen::Vector2d(-0.5, -0.38), Eigen::Vector2d(0.5, 0.22)),
+                                                  rng, 0.02, tray);
+      t.start = tray;
+      t.start.insert(t.start.end(), scattered.begin(), scattered.end());
+      tasks.push_back(std::move(t));
+    }
+  return tasks;
+}
+
+Scene estimate_observation(const Catalog& catalog, const Observation& view, const std::vector<int>& ids,
+                           const EstimateOptions& options) {
+  if (!view.labels) fail(SRP_E_INVALID_ARG, "estimate_observation: the view has no label image (simulation only)");
+  const LabelImage& labels = *view.labels;
+  std::vector<Detection> detections;
+  for (size_t i = 0; i < ids.size(); ++i) {
+    int x0 = labels.width, y0 = labels.height, x1 = -1, y1 = -1, count = 0;
+    for (int y = 0; y < labels.height; ++y)
+      for (int x = 0; x < labels.width; ++x)
+        if (labels.pixels[size_t(y) * size_t(labels.width) + size_t(x)] == int32_t(i)) {
+          x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y), ++count;
+        }
+    if (count < 40) continue;
+    Detection d;
+    d.box = {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+    // Larger objects first: supporters are estimated before what stands on them.
+    d.scores[ids[i]] = 0.5 + 0.5 * double(count) / double(labels.width * labels.height);
+    detections.push_back(d);
+  }
+  EstimateOptions o = options;
+  o.camera_from_table = view.camera_from_table;
+  const EstimateResult r = estimate_scene(view.depth, view.camera, catalog, detections, int(detections.size()), o);
+  Scene s;
+  s.camera = view.camera;
+  s.camera_from_table = view.camera_from_table;
+  if (r.best_hypothesis >= 0) s.objects = r.hypotheses[size_t(r.best_hypothesis)].objects;
+  return s;
+}
+
+TrayTaskResult run_tray_task(const motion::RobotModel& robot, const Catalog& catalog, const TrayTask& task,
+                             const TrayTaskOptions& options) {
+  TrayTaskResult out;
+  out.name = task.name;
+  std::vector<int> ids;
+  for (const auto& o : task.goal) ids.push_back(o.object_id);
+  auto t0 = std::chrono::steady_clock::now();
+  // The goal: shown to the robot, perceived.
+  SimulatedRobot goal_world(robot, catalog, scene_of(task.goal), SimOptions{});
+  out.goal_view = *goal_world.observe();
+  const Scene goal = estimate_observation(catalog, out.goal_view, ids, options.estimate);
+  // The start: perceived.
+  SimulatedRobot world(robot, catalog, scene_of(task.start), SimOptions{});
+  out.start_view = *world.observe();
+  const Scene start = estimate_observation(catalog, out.start_view, ids, options.estimate);
+  out.perception_s = seconds_since(t0);
+  out.goal_relations = relation_summary(catalog, goal);
+  out.start_relations = relation_summary(catalog, start);
+  try {
+    t0 = std::chrono::steady_clock::now();
+    const motion::TaskPlanner planner = [&](const Scene& from, const std::vector<std::string>& forbidden) {
+      scene::RearrangeOptions o;
+      o.search.forbidden_first = forbidden;
+      return scene::plan_rearrangement(catalog, from, &goal, nullptr, o);
+    };
+    const motion::TaskMotionPlan plan = motion::plan_task_and_motion(robot, catalog, start, &goal, planner, options.execute.motion);
+    out.planning_s = seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    const ExecutionReport r = execute_plan(robot, catalog, start, goal, planner, plan, world, options.execute);
+    out.execution_s = seconds_since(t0);
+    out.steps = int(r.steps.size());
+    out.replans = plan.replans + r.replans;
+    out.message = r.message;
+  } catch (const Error& e) {
+    out.message = e.what();
+  }
+  // The end: perceived from scratch and judged against the goal's relations.
+  t0 = std::chrono::steady_clock::now();
+  out.final_view = *world.observe();
+  const Scene final_scene = estimate_observation(catalog, out.final_view, ids, options.estimate);
+  out.perception_s += seconds_since(t0);
+  out.final_relations = relation_summary(catalog, final_scene);
+  for (const auto& r : out.goal_relations)
+    if (std::find(out.final_relations.begin(), out.final_relations.end(), r) == out.final_relations.end()) out.missing.push_back(r);
+  out.success = out.missing.empty();
+  const std::vector<std::string> truth = relation_summary(catalog, world.scene());
+  out.true_success = true;
+  for (const auto& r : relation_summary(catalog, goal_world.scene()))
+    out.true_success = out.true_success && std::find(truth.begin(), truth.end(), r) != truth.end();
+  return out;
+}
+
+}  // namespace srp::execute

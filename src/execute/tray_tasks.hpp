@@ -1,0 +1,62 @@
+// The end-to-end tray-setting demonstration (the paper's experiment, in simulation): five goal
+// arrangements of the built-in tableware (stacking and proximity, 4-5 objects with the tray), each
+// from two cluttered starts. Per task: the goal scene is rendered from the robot's head camera and
+// estimated with DIGEST; so is the start; the task and motion are planned from the estimate,
+// executed closed loop on the simulated robot (re-perceiving after each place), and the final
+// scene is estimated again and its graph checked against the goal's relations.
+//
+// Detections: the simulator's true visible boxes (its label image) stand in for a detector; the
+// labels only name the box's class and the estimation is DIGEST on the depth.
+#pragma once
+
+#include "execute/closed_loop.hpp"
+#include "execute/sim_robot.hpp"
+#include "sim/scene_gen.hpp"
+
+#include <string>
+#include <vector>
+
+namespace srp::execute {
+
+struct TrayTask {
+  std::string name;
+  std::vector<sim::PlacedObject> goal;   // table frame
+  std::vector<sim::PlacedObject> start;  // the same objects, the tray where the goal has it
+};
+
+// 5 goals x 2 starts (seeded scatter of the non-tray objects around the tray).
+std::vector<TrayTask> builtin_tray_tasks(const Catalog& catalog, uint64_t seed = 1);
+
+struct TrayTaskOptions {
+  EstimateOptions estimate;  // perception of goal, start and end scenes
+  ExecuteOptions execute;
+  TrayTaskOptions() {
+    estimate.mode = PoseMode::ThreeDof;
+    estimate.free_height = true;  // tableware stands upright, but on and in each other
+    estimate.particles = 250;
+    estimate.iterations = 200;
+    estimate.threads = 0;
+  }
+};
+
+struct TrayTaskResult {
+  std::string name;
+  bool success = false;          // every goal relation holds in the estimated final scene
+  bool true_success = false;     // ... and in the simulator's true final scene
+  std::vector<std::string> goal_relations, start_relations, final_relations;  // estimated graphs
+  std::vector<std::string> missing;  // goal relations missing from the estimated final graph
+  int steps = 0, replans = 0;
+  std::string message;
+  double perception_s = 0, planning_s = 0, execution_s = 0;
+  Observation goal_view, start_view, final_view;  // for pictures
+};
+
+TrayTaskResult run_tray_task(const motion::RobotModel& robot, const Catalog& catalog, const TrayTask& task,
+                             const TrayTaskOptions& options);
+
+// DIGEST on one observation with the given boxes as detections (one per labelled instance with
+// at least 40 visible pixels; classes from `ids`): the estimated scene in the observation's camera.
+Scene estimate_observation(const Catalog& catalog, const Observation& view, const std::vector<int>& ids,
+                           const EstimateOptions& options);
+
+}  // namespace srp::execute
