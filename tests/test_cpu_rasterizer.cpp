@@ -7,9 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <random>
 #include <vector>
 
 namespace {
@@ -384,6 +386,127 @@ TEST(CpuRasterizer, ThreadCountDoesNotChangeTheBytes) {
     EXPECT_EQ(std::memcmp(images[0].depth.data(), images[k].depth.data(), images[0].depth.size() * 4), 0) << k;
     EXPECT_EQ(images[0].labels, images[k].labels) << k;
   }
+}
+
+// Small renders stay on the calling thread (CpuRenderer does not wake its pool for them), large ones
+// are split into bands: both must give the single-threaded bytes.
+TEST(CpuRasterizer, SmallAndLargeViewsGiveTheSameBytesOnAnyThreadCount) {
+  const Camera full = lmo_camera();
+  const Mesh cube = srp::test::make_cube(0.15f), sphere = srp::test::make_sphere(0.06f, 24, 48);
+  const auto items = two_object_scene(cube, sphere);
+  srp::CpuRenderer one(1), two(2);
+  for (const Camera& cam : {full, full.crop(0, 0, 640, 480, 160, 120), full.crop(230, 150, 180, 180, 100, 100)}) {
+    const Image ref = render(cam, items);
+    Image a(cam), b(cam);
+    one.render(cam, items.data(), items.size(), a.depth.data(), a.labels.data());
+    two.render(cam, items.data(), items.size(), b.depth.data(), b.labels.data());
+    int covered = 0;
+    for (float z : ref.depth) covered += z > 0;
+    EXPECT_GT(covered, cam.width * cam.height / 20) << cam.width;
+    EXPECT_EQ(std::memcmp(ref.depth.data(), a.depth.data(), ref.depth.size() * 4), 0) << cam.width;
+    EXPECT_EQ(std::memcmp(ref.depth.data(), b.depth.data(), ref.depth.size() * 4), 0) << cam.width;
+    EXPECT_EQ(ref.labels, a.labels) << cam.width;
+    EXPECT_EQ(ref.labels, b.labels) << cam.width;
+  }
+}
+
+// Tiny triangles, slivers and far-reaching thin triangles with vertices on a 2^-10 px grid (exact in
+// float and double: fx = 512, z = 1, |u|, |v| < 2^14), against the coverage rule evaluated exactly
+// here. This exercises the float culling pass at its limits: vertices on pixel centres (box bounds),
+// edge-on and nearly edge-on triangles whose float area has the wrong sign (the facing tolerance),
+// coordinates far outside the image.
+TEST(CpuRasterizer, TinyAndSliverTrianglesOnADyadicGridMatchExactCoverage) {
+  Camera cam;
+  cam.fx = cam.fy = 512;
+  cam.cx = 64;
+  cam.cy = 48;
+  cam.width = 128;
+  cam.height = 96;
+  std::mt19937 rng(12345);
+  constexpr double g = 1.0 / 1024;  // the grid
+  const auto units = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  struct Tri {
+    double u[3], v[3];
+  };
+  std::vector<Tri> tris;
+  for (int i = 0; i < 8000; ++i) {
+    Tri t;
+    // Vertex 0 on a pixel centre, an eighth or a 2^-10 fraction away from one.
+    const int snap = i % 3 == 0 ? 1024 : i % 3 == 1 ? 128 : 1;
+    t.u[0] = units(-4, 132) + units(-8, 8) * snap % 1024 * g;
+    t.v[0] = units(-4, 100) + units(-8, 8) * snap % 1024 * g;
+    const int kind = i % 4;
+    if (kind == 0) {  // tiny: up to 3 px
+      for (int k = 1; k < 3; ++k) {
+        t.u[k] = t.u[0] + units(-3072, 3072) * g;
+        t.v[k] = t.v[0] + units(-3072, 3072) * g;
+      }
+    } else if (kind != 3) {  // slivers: vertex 2 on or a few grid steps off the line through 0 and 1
+      const int reach = kind == 1 ? 4 : 400;  // px
+      const int du = 8 * units(-128 * reach, 128 * reach), dv = 8 * units(-128 * reach, 128 * reach);
+      const int j = units(1, 7);
+      t.u[1] = t.u[0] + du * g;
+      t.v[1] = t.v[0] + dv * g;
+      t.u[2] = t.u[0] + (du / 8 * j + units(-2, 2)) * g;
+      t.v[2] = t.v[0] + (dv / 8 * j + units(-2, 2)) * g;
+    } else {  // up to 16 000 px long, 2^-9 px wide, around a pixel centre: float areas of such
+              // triangles have the wrong sign about once in a hundred
+      const int cu = units(0, 127), cv = units(0, 95), du = units(-8000, 8000), dv = units(-8000, 8000);
+      const double s[3] = {-1.0, 1.0, units(-7, 7) / 8.0}, e[3] = {g, g, -g};  // c between the sides
+      for (int k = 0; k < 3; ++k) {
+        t.u[k] = cu + s[k] * du + e[k];
+        t.v[k] = cv + s[k] * dv + e[k];
+      }
+    }
+    tris.push_back(t);
+  }
+  Mesh mesh;
+  for (const Tri& t : tris) {
+    const uint32_t base = uint32_t(mesh.vertices.size());
+    for (int k = 0; k < 3; ++k)
+      mesh.vertices.emplace_back(float((t.u[k] - cam.cx) / 512), float((t.v[k] - cam.cy) / 512), 0.f);
+    mesh.triangles.push_back({base, base + 1, base + 2});
+  }
+  const Image img = render(cam, {{&mesh, make_pose(0, 0, 0, {0.f, 0.f, 1.f}), 1}});
+  // The reference: front faces have negative area in (u, v); inside = every edge function of the
+  // positive-area order (0, 2, 1) positive, or zero on a top or left edge. All values are exact.
+  std::vector<uint8_t> want(size_t(cam.width) * cam.height, 0);
+  int fronts = 0;
+  for (const Tri& t : tris) {
+    const double area = (t.u[1] - t.u[0]) * (t.v[2] - t.v[0]) - (t.v[1] - t.v[0]) * (t.u[2] - t.u[0]);
+    if (!(area < 0)) continue;
+    ++fronts;
+    const int o[3] = {0, 2, 1};
+    const auto lo = [](const double* c, int limit) {
+      return std::max(0, std::min(limit, int(std::ceil(std::min({c[0], c[1], c[2]})))));
+    };
+    const auto hi = [](const double* c, int limit) {
+      return std::max(-1, std::min(limit - 1, int(std::floor(std::max({c[0], c[1], c[2]})))));
+    };
+    for (int y = lo(t.v, cam.height); y <= hi(t.v, cam.height); ++y)
+      for (int x = lo(t.u, cam.width); x <= hi(t.u, cam.width); ++x) {
+        bool inside = true;
+        for (int e = 0; e < 3 && inside; ++e) {
+          const int i = o[(e + 1) % 3], j = o[(e + 2) % 3];
+          const double du = t.u[j] - t.u[i], dv = t.v[j] - t.v[i];
+          const double w = du * (y - t.v[i]) - dv * (x - t.u[i]);
+          const bool top_left = dv < 0 || (dv == 0 && du > 0);
+          inside = top_left ? w >= 0 : w > 0;
+        }
+        if (inside) want[size_t(y) * cam.width + x] = 1;
+      }
+  }
+  int covered = 0;
+  for (int y = 0; y < cam.height; ++y)
+    for (int x = 0; x < cam.width; ++x) {
+      const bool drawn = img.z(x, y) > 0;
+      ASSERT_EQ(drawn, want[size_t(y) * cam.width + x] != 0) << "pixel " << x << "," << y;
+      if (drawn) ASSERT_EQ(img.z(x, y), 1.f);
+      covered += drawn;
+    }
+  std::printf("dyadic: %d front faces, %d pixels covered\n", fronts, covered);
+  EXPECT_GT(fronts, 2000);
+  EXPECT_GT(covered, 800);
 }
 
 TEST(CpuRasterizer, ZeroItemsAndEmptyMeshesLeaveBuffersUntouched) {

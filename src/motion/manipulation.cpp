@@ -202,6 +202,13 @@ ActionMotion ManipulationPlanner::plan_pick(int instance) {
   const ObjectModel& model = w.world.object_model(instance);
   const Pose object = w.world.object_pose(instance);
   const int support = w.supporter_of(instance);
+  // What the object touches now (its supporter, and neighbours it overlaps in an estimated scene)
+  // may be touched while it is grasped and lifted away.
+  std::vector<int> contacts{support};
+  for (int o = CollisionWorld::kTable; o < w.world.object_count(); ++o)
+    if (o != instance && o != support && w.world.object_hits(model, object, o)) contacts.push_back(o);
+  std::vector<int> grasp_touch = contacts;
+  grasp_touch.push_back(instance);
   const std::vector<GraspCandidate> grasps = grasp_candidates(model, w.robot.max_opening);
   if (grasps.empty()) fail(SRP_E_NO_SOLUTION, "pick " + model.name + ": no grasp fits the gripper's opening");
   int tried = 0, reached = 0, approached = 0, lifted = 0;
@@ -215,12 +222,12 @@ ActionMotion ManipulationPlanner::plan_pick(int instance) {
     const auto q_pre = w.ik(translated(tcp, -w.options.approach_distance * approach), w.q);
     if (!q_pre) continue;
     ++reached;
-    w.world.set_allowed_touch({instance, support});
+    w.world.set_allowed_touch(grasp_touch);
     const auto approach_path = w.straight_line(*q_pre, tcp);
     if (!approach_path) continue;
     ++approached;
     w.world.attach(instance, g.object_from_tcp.inverse());
-    w.world.set_allowed_touch({support});
+    w.world.set_allowed_touch(contacts);
     const auto lift_path = w.straight_line(approach_path->back(), translated(tcp, Eigen::Vector3d(0, 0, w.options.lift_distance)));
     w.world.detach();
     if (!lift_path) continue;
@@ -236,8 +243,8 @@ ActionMotion ManipulationPlanner::plan_pick(int instance) {
     a.grasp_index = g.catalog_index;
     a.table_from_object = object;
     a.segments.push_back(std::move(*to_pre));
-    a.segments.push_back(w.timed(MotionSegment::Kind::Approach, *approach_path, MotionSegment::Gripper::Close, {instance, support}));
-    a.segments.push_back(w.timed(MotionSegment::Kind::Lift, *lift_path, MotionSegment::Gripper::Keep, {support}));
+    a.segments.push_back(w.timed(MotionSegment::Kind::Approach, *approach_path, MotionSegment::Gripper::Close, grasp_touch));
+    a.segments.push_back(w.timed(MotionSegment::Kind::Lift, *lift_path, MotionSegment::Gripper::Keep, contacts));
     w.world.attach(instance, g.object_from_tcp.inverse());
     w.q = lift_path->back();
     w.world.set_object_pose(instance, w.world.carried_pose(w.q));

@@ -8,7 +8,8 @@
 // Grasp choice: the catalog's grasps (or generated ones, grasps.hpp), approaches from above first;
 // the first whose pre-grasp and grasp have collision-free IK, whose approach and lift are feasible
 // and whose transit is found wins. During approach, grasp and lift the gripper may touch the target
-// and its supporter (or the table); everything else must stay clear by the padding.
+// and its supporter (or the table), and the target may touch what it touches already (neighbours it
+// overlaps in an estimated scene); everything else must stay clear by the padding.
 // Place choice: place_poses.hpp's candidates in their documented order; the first whose resting
 // pose is collision-free, satisfies the relation in the scene graph and is reachable wins.
 #pragma once
