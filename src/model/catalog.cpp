@@ -80,4 +80,15 @@ Catalog load_catalog(const std::string& path, const CatalogOptions& options) {
   return load_catalog_json(path, options);
 }
 
+Pose grasp_frame(const Eigen::Vector3d& p, const Eigen::Vector3d& approach, const Eigen::Vector3d& across) {
+  const Eigen::Vector3d z = approach.normalized();
+  const Eigen::Vector3d x = (across - across.dot(z) * z).normalized();
+  Pose g = Pose::Identity();
+  g.linear().col(0) = x;
+  g.linear().col(1) = z.cross(x);
+  g.linear().col(2) = z;
+  g.translation() = p;
+  return g;
+}
+
 }  // namespace srp

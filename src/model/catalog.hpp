@@ -114,6 +114,9 @@ void finish_object(ObjectModel& object, const CatalogOptions& options);
 // the 3x3 part a rotation to 1e-2 (rounded file values), which is then re-orthonormalised.
 // `where` names the file and field in errors (SRP_E_FORMAT).
 Pose symmetry_from_rowmajor(const double m[16], double unit_scale, const std::string& where);
+// A grasp in the catalog's convention (object_from_gripper): TCP at `p`, gripper z along
+// `approach`, x across the fingers (`across` made orthogonal to the approach).
+Pose grasp_frame(const Eigen::Vector3d& p, const Eigen::Vector3d& approach, const Eigen::Vector3d& across);
 // True when `pose` is the identity to within `tolerance` (rotation entries and metres).
 bool is_identity_pose(const Pose& pose, double tolerance = 1e-6);
 

@@ -104,27 +104,16 @@ void quarter_ellipse(std::vector<Eigen::Vector2d>& out, double r0, double z0, do
 
 void paint(Mesh& m, std::array<uint8_t, 3> rgb) { m.colors.assign(m.vertices.size(), rgb); }
 
-// object_from_gripper: TCP at `p`, gripper z along `approach`, x across the fingers.
-Pose grasp(const Eigen::Vector3d& p, const Eigen::Vector3d& approach, const Eigen::Vector3d& across) {
-  const Eigen::Vector3d z = approach.normalized();
-  const Eigen::Vector3d x = (across - across.dot(z) * z).normalized();
-  Pose g = Pose::Identity();
-  g.linear().col(0) = x;
-  g.linear().col(1) = z.cross(x);
-  g.linear().col(2) = z;
-  g.translation() = p;
-  return g;
-}
 
 Eigen::Vector3d radial(double angle) { return {std::cos(angle), std::sin(angle), 0}; }
 
 // Top grasps at `height` for yaw 0, 45, 90, 135 degrees, and horizontal side grasps at `side_height`.
 void add_top_and_side_grasps(ObjectModel& o, double height, double side_height, int sides) {
   const Eigen::Vector3d down(0, 0, -1);
-  for (int k = 0; k < 4; ++k) o.grasps.push_back(grasp({0, 0, height}, down, radial(kPi / 4 * k)));
+  for (int k = 0; k < 4; ++k) o.grasps.push_back(grasp_frame({0, 0, height}, down, radial(kPi / 4 * k)));
   for (int k = 0; k < sides; ++k) {
     const double a = 2 * kPi * k / sides;
-    o.grasps.push_back(grasp({0, 0, side_height}, -radial(a), radial(a + kPi / 2)));
+    o.grasps.push_back(grasp_frame({0, 0, side_height}, -radial(a), radial(a + kPi / 2)));
   }
 }
 
@@ -132,7 +121,7 @@ void add_top_and_side_grasps(ObjectModel& o, double height, double side_height, 
 void add_rim_grasps(ObjectModel& o, double r, double z, int n) {
   for (int k = 0; k < n; ++k) {
     const double a = 2 * kPi * k / n;
-    o.grasps.push_back(grasp(r * radial(a) + Eigen::Vector3d(0, 0, z), {0, 0, -1}, radial(a)));
+    o.grasps.push_back(grasp_frame(r * radial(a) + Eigen::Vector3d(0, 0, z), {0, 0, -1}, radial(a)));
   }
 }
 
@@ -174,10 +163,10 @@ ObjectModel make_tray() {
   paint(o.mesh, {120, 85, 55});
   o.symmetries.push_back(rotation_pi_about_centre(2, 0));
   const double zg = h - 0.012;
-  o.grasps.push_back(grasp({0.2 - wall / 2, 0, zg}, {0, 0, -1}, {1, 0, 0}));
-  o.grasps.push_back(grasp({0, 0.15 - wall / 2, zg}, {0, 0, -1}, {0, 1, 0}));
-  o.grasps.push_back(grasp({-0.2 + wall / 2, 0, zg}, {0, 0, -1}, {-1, 0, 0}));
-  o.grasps.push_back(grasp({0, -0.15 + wall / 2, zg}, {0, 0, -1}, {0, -1, 0}));
+  o.grasps.push_back(grasp_frame({0.2 - wall / 2, 0, zg}, {0, 0, -1}, {1, 0, 0}));
+  o.grasps.push_back(grasp_frame({0, 0.15 - wall / 2, zg}, {0, 0, -1}, {0, 1, 0}));
+  o.grasps.push_back(grasp_frame({-0.2 + wall / 2, 0, zg}, {0, 0, -1}, {-1, 0, 0}));
+  o.grasps.push_back(grasp_frame({0, -0.15 + wall / 2, zg}, {0, 0, -1}, {0, -1, 0}));
   o.proximity = region(ProximityRegion::Shape::Box, {0.50, 0.40, 0.15});
   return o;
 }
@@ -239,12 +228,12 @@ ObjectModel make_mug() {
   stations.push_back({centre.back()});
   add_loft(o.mesh, stations);
   paint(o.mesh, {190, 40, 40});
-  o.grasps.push_back(grasp({xc + ax, 0, zm}, {-1, 0, 0}, {0, 1, 0}));  // the handle, from outside
+  o.grasps.push_back(grasp_frame({xc + ax, 0, zm}, {-1, 0, 0}, {0, 1, 0}));  // the handle, from outside
   for (int k = 1; k <= 3; ++k) {                                         // rim, away from the handle
     const double a = kPi / 2 * k;
-    o.grasps.push_back(grasp((R - wall / 2) * radial(a) + Eigen::Vector3d(0, 0, H - 0.01), {0, 0, -1}, radial(a)));
+    o.grasps.push_back(grasp_frame((R - wall / 2) * radial(a) + Eigen::Vector3d(0, 0, H - 0.01), {0, 0, -1}, radial(a)));
   }
-  o.grasps.push_back(grasp({0, 0, H / 2}, {1, 0, 0}, {0, 1, 0}));     // body, from the -x side
+  o.grasps.push_back(grasp_frame({0, 0, H / 2}, {1, 0, 0}, {0, 1, 0}));     // body, from the -x side
   o.proximity = cylinder_region(0.12, 0.15);
   return o;
 }
@@ -294,10 +283,10 @@ ObjectModel make_box() {
   paint(o.mesh, {205, 150, 85});
   for (int axis = 0; axis < 3; ++axis) o.symmetries.push_back(rotation_pi_about_centre(axis, H / 2));
   const Eigen::Vector3d down(0, 0, -1);
-  o.grasps.push_back(grasp({0, 0, H - 0.02}, down, {0, 1, 0}));   // top, across the 0.10 side
-  o.grasps.push_back(grasp({0, 0, H - 0.02}, down, {0, -1, 0}));
-  o.grasps.push_back(grasp({0, 0, H / 2}, {-1, 0, 0}, {0, 1, 0}));  // side, from +x
-  o.grasps.push_back(grasp({0, 0, H / 2}, {1, 0, 0}, {0, 1, 0}));   // side, from -x
+  o.grasps.push_back(grasp_frame({0, 0, H - 0.02}, down, {0, 1, 0}));   // top, across the 0.10 side
+  o.grasps.push_back(grasp_frame({0, 0, H - 0.02}, down, {0, -1, 0}));
+  o.grasps.push_back(grasp_frame({0, 0, H / 2}, {-1, 0, 0}, {0, 1, 0}));  // side, from +x
+  o.grasps.push_back(grasp_frame({0, 0, H / 2}, {1, 0, 0}, {0, 1, 0}));   // side, from -x
   o.proximity = region(ProximityRegion::Shape::Box, {0.26, 0.20, 0.16});
   return o;
 }

@@ -10,16 +10,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Pose tcp_frame(const Eigen::Vector3d& p, const Eigen::Vector3d& approach, const Eigen::Vector3d& across) {
-  const Eigen::Vector3d z = approach.normalized();
-  const Eigen::Vector3d x = (across - across.dot(z) * z).normalized();
-  Pose g = Pose::Identity();
-  g.linear().col(0) = x;
-  g.linear().col(1) = z.cross(x);
-  g.linear().col(2) = z;
-  g.translation() = p;
-  return g;
-}
 
 }  // namespace
 
@@ -35,23 +25,23 @@ std::vector<GraspCandidate> grasp_candidates(const ObjectModel& object, double m
       const double a = kPi / 2 * k;
       const Eigen::Vector3d radial(std::cos(a), std::sin(a), 0);
       const Eigen::Vector3d rim(c.x() + radial.x() * size.x() / 2, c.y() + radial.y() * size.y() / 2, hi.z() - 0.01);
-      out.push_back({tcp_frame(rim, {0, 0, -1}, radial), -1});
+      out.push_back({grasp_frame(rim, {0, 0, -1}, radial), -1});
     }
     return out;
   }
   // Top grasps: fingers across whichever horizontal side fits (both yaws when both fit).
   const double top = hi.z() - std::min(0.02, size.z() / 3);
-  if (size.x() + margin <= max_opening) out.push_back({tcp_frame({c.x(), c.y(), top}, {0, 0, -1}, {1, 0, 0}), -1});
-  if (size.y() + margin <= max_opening) out.push_back({tcp_frame({c.x(), c.y(), top}, {0, 0, -1}, {0, 1, 0}), -1});
+  if (size.x() + margin <= max_opening) out.push_back({grasp_frame({c.x(), c.y(), top}, {0, 0, -1}, {1, 0, 0}), -1});
+  if (size.y() + margin <= max_opening) out.push_back({grasp_frame({c.x(), c.y(), top}, {0, 0, -1}, {0, 1, 0}), -1});
   // Side grasps at mid height from the four sides, fingers horizontal.
   const Eigen::Vector3d mid(c.x(), c.y(), lo.z() + size.z() / 2);
   if (size.y() + margin <= max_opening) {
-    out.push_back({tcp_frame(mid, {1, 0, 0}, {0, 1, 0}), -1});
-    out.push_back({tcp_frame(mid, {-1, 0, 0}, {0, 1, 0}), -1});
+    out.push_back({grasp_frame(mid, {1, 0, 0}, {0, 1, 0}), -1});
+    out.push_back({grasp_frame(mid, {-1, 0, 0}, {0, 1, 0}), -1});
   }
   if (size.x() + margin <= max_opening) {
-    out.push_back({tcp_frame(mid, {0, 1, 0}, {1, 0, 0}), -1});
-    out.push_back({tcp_frame(mid, {0, -1, 0}, {1, 0, 0}), -1});
+    out.push_back({grasp_frame(mid, {0, 1, 0}, {1, 0, 0}), -1});
+    out.push_back({grasp_frame(mid, {0, -1, 0}, {1, 0, 0}), -1});
   }
   return out;
 }
