@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every test: installs what is missing, builds, runs the whole ctest suite (unit tests, the C ABI
-# test, the header and exported-symbol checks), then builds and runs it again under AddressSanitizer
-# + UndefinedBehaviorSanitizer. Exits non-zero on any failure.
+# test, the header and exported-symbol checks), then builds it again with clang under AddressSanitizer
+# + UndefinedBehaviorSanitizer, runs it there, and runs each libFuzzer target for FUZZ_SECONDS (8).
+# Exits non-zero on any failure. SANITIZE_BUILD_DIR overrides the sanitizer build folder.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="$(nproc)"
@@ -11,13 +12,20 @@ echo "== build (Release)"
 echo "== ctest (Release)"
 (cd "$root/build" && ctest --output-on-failure -j"$jobs" --timeout 900)
 
-echo "== build (ASan + UBSan)"
-BUILD_DIR="$root/build-sanitize" BUILD_TYPE=RelWithDebInfo "$root/scripts/build.sh" -DSRP_SANITIZE=ON -DSRP_BUILD_BENCH=OFF
+# The sanitizer build is clang's (README "Hardening"): the same build gives ASan + UBSan (including
+# float-cast-overflow, which GCC's UBSan lacks) for every test and the libFuzzer targets.
+sanitize_build="${SANITIZE_BUILD_DIR:-$root/build-sanitize}"
+echo "== build (clang: ASan + UBSan + libFuzzer targets)"
+CC=clang CXX=clang++ BUILD_DIR="$sanitize_build" BUILD_TYPE=RelWithDebInfo "$root/scripts/build.sh" \
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DSRP_FUZZ=ON -DSRP_BUILD_BENCH=OFF
 echo "== ctest (ASan + UBSan)"
 # detect_leaks: LeakSanitizer is on; Mesa's llvmpipe keeps a few process-lifetime allocations, which
 # tests/lsan.supp names.
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1"
 export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-(cd "$root/build-sanitize" && ctest --output-on-failure -j"$jobs" --timeout 1800)
+(cd "$sanitize_build" && ctest --output-on-failure -j"$jobs" --timeout 1800)
+# Each fuzzer for a few seconds over its seed corpus; any crash, leak or sanitizer report fails.
+echo "== fuzz (${FUZZ_SECONDS:-8} s per target; scripts/fuzz.sh SECONDS for longer runs)"
+BUILD_DIR="$sanitize_build" "$root/scripts/fuzz.sh" "${FUZZ_SECONDS:-8}"
 echo "== all tests passed"

@@ -36,3 +36,25 @@ add_test(NAME header_cxx17
 # libsrp.so exports nothing but srp_* symbols.
 add_test(NAME exported_symbols
   COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:srp> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
+
+# ---- Hardening (README "Hardening"): the C ABI abuse suite reads the header it must cover. ----
+if(TARGET c_abuse_test)
+  target_compile_definitions(c_abuse_test PRIVATE SRP_PUBLIC_HEADER="${CMAKE_SOURCE_DIR}/include/srp/srp.h"
+                                                  SRP_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+endif()
+# test_concurrency drives the C ABI (libsrp.so) from several threads; the log-sink case uses the
+# internal sink directly (srp_internal, linked above).
+if(TARGET test_concurrency)
+  target_link_libraries(test_concurrency PRIVATE srp)
+endif()
+
+# ---- Bindings and install (README "Bindings and install"): tests/bindings/CMakeLists.txt -------
+add_subdirectory(bindings)
+
+# ---- Motion: the C motion test reads the bundled robot and tray scenes. ----
+if(TARGET c_motion_test)
+  target_compile_definitions(c_motion_test PRIVATE SRP_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+endif()
+if(TARGET c_execute_test)
+  target_compile_definitions(c_execute_test PRIVATE SRP_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+endif()

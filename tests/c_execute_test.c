@@ -125,8 +125,10 @@ int main(int argc, char **argv) {
   CHECK(summary.cancelled == 1 && summary.success == 0 && summary.num_steps == 3);
   srp_execution_report_destroy(report);
   report = NULL;
+  srp_sim_robot_destroy(sim);
+  sim = NULL;
 
-  /* 4. Bad input. */
+  /* 4. Bad input (rejected before any callback runs). */
   controller.set_gripper = NULL;
   CHECK_FAILS(srp_execute(catalog, robot, plan, &controller, &eo, &report), SRP_E_INVALID_ARG, "set_gripper");
   CHECK(report == NULL);

@@ -499,7 +499,8 @@ typedef struct srp_plan_options {
   srp_pose table_from_base;
   double table_size_x, table_size_y; /* the table slab (centred on the table origin), metres; 1.2 x 0.8 */
   double velocity_scale;       /* fraction of the joint velocity limits, (0, 1]; 1 */
-  double motion_time_limit_s;  /* per transit (RRTConnect), > 0; 2 */
+  double motion_time_limit_s;  /* per transit (RRTConnect), > 0; 10 (a safety net: 4000 iterations
+                                  decide, so the same seed gives the same motion on any machine) */
   uint64_t motion_seed;        /* same seed -> same trajectories; 1 */
   int32_t max_replans;         /* >= 0; 3 */
 } srp_plan_options;

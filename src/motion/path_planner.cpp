@@ -12,6 +12,7 @@
 #include <ompl/util/Console.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <mutex>
 
@@ -121,9 +122,18 @@ JointPath plan_path(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, 
   planner->setProblemDefinition(problem);
   planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
   planner->setup();
-  const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(options.time_limit));
+  // Stop after max_iterations checks of the condition (RRTConnect checks it once per iteration), so
+  // that the result does not depend on the machine's speed; the time limit only guards against a
+  // pathologically slow validity check.
+  int iterations = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(options.time_limit);
+  const ob::PlannerTerminationCondition stop([&] {
+    return ++iterations > options.max_iterations || std::chrono::steady_clock::now() > deadline;
+  });
+  const ob::PlannerStatus status = planner->solve(stop);
   if (status != ob::PlannerStatus::EXACT_SOLUTION)
-    fail(SRP_E_NO_SOLUTION, "motion planning: RRTConnect found no path in " + std::to_string(options.time_limit) + " s");
+    fail(SRP_E_NO_SOLUTION, "motion planning: RRTConnect found no path in " + std::to_string(options.max_iterations) +
+                                " iterations (" + std::to_string(options.time_limit) + " s at most)");
   const auto& geometric = *problem->getSolutionPath()->as<og::PathGeometric>();
   JointPath path;
   for (size_t k = 0; k < geometric.getStateCount(); ++k) {

@@ -15,7 +15,8 @@ using JointPath = std::vector<Eigen::VectorXd>;
 using StateValidity = std::function<bool(const Eigen::VectorXd&)>;
 
 struct PathPlannerOptions {
-  double time_limit = 2.0;        // seconds for RRTConnect
+  double time_limit = 10.0;       // seconds for RRTConnect: a safety net on slow machines
+  int max_iterations = 4000;      // RRTConnect iterations: the limit that decides (deterministic)
   double check_resolution = 0.02; // largest joint step (rad or m) between checked states
   int shortcut_attempts = 80;
   uint64_t seed = 1;

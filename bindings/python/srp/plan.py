@@ -1,0 +1,170 @@
+"""PDDL domains (srp_domain_*) and task planning (srp_plan, srp_task_plan_*)."""
+import ctypes
+
+import numpy as np
+
+from . import _ffi
+from ._core import (Handle, Options, bad, check, get_count, get_string, handle_arg, int_pairs,
+                    path_arg, sized, text, to_record)
+from .catalog import Catalog
+from .robot import Robot
+from .scene import Scene
+from .graph import SceneGraphOptions
+from ._lib import lib
+
+
+class Domain(Handle):
+    """srp_domain: an immutable PDDL domain (may be shared between threads)."""
+
+    _ctype = _ffi.srp_domain
+    _destroy = "srp_domain_destroy"
+
+    @classmethod
+    def load(cls, path):
+        """srp_domain_load: a user PDDL domain file."""
+        out = cls._out()
+        check(lib().srp_domain_load(path_arg(path), ctypes.byref(out)))
+        return cls._adopt(out)
+
+    @classmethod
+    def default(cls):
+        """srp_domain_default: the built-in pick-and-place domain."""
+        out = cls._out()
+        check(lib().srp_domain_default(ctypes.byref(out)))
+        return cls._adopt(out)
+
+    def to_pddl(self):
+        """srp_domain_to_pddl."""
+        return get_string(lib().srp_domain_to_pddl, self._handle)
+
+
+class PlanOptions(Options, _ffi.srp_plan_options):
+    """srp_plan_options, filled by srp_plan_options_init. Fields: planner (SRP_PLANNER_*),
+    max_nodes, time_limit_s, table_goals; graph=SceneGraphOptions; goal_near_pairs=[(parent_id,
+    child_id), ...]; motion: robot=Robot, use_table_from_base, table_from_base (set from a
+    7-array pose; reads back as the raw srp_pose),
+    table_size_x, table_size_y, velocity_scale, motion_time_limit_s, motion_seed, max_replans.
+    graph, the pairs and the robot are kept alive by this object."""
+    _init = "srp_plan_options_init"
+
+    def _set(self, name, value):
+        if name == "graph":
+            self.set_graph(value)
+        elif name == "goal_near_pairs":
+            self.set_goal_near_pairs(value)
+        elif name == "robot":
+            self.set_robot(value)
+        elif name == "num_goal_near_pairs":
+            raise bad("PlanOptions: set goal_near_pairs, not num_goal_near_pairs")
+        else:
+            Options._set(self, name, value)
+
+    def set_graph(self, graph):
+        """Scene graph options for both scenes (SceneGraphOptions) or None for the defaults."""
+        if graph is not None and not isinstance(graph, SceneGraphOptions):
+            raise bad("PlanOptions.graph must be srp.SceneGraphOptions")
+        self._graph = graph
+        self.graph = None if graph is None else ctypes.cast(
+            ctypes.pointer(graph), ctypes.POINTER(_ffi.srp_scene_graph_options))
+
+    def set_robot(self, robot):
+        """The robot whose motions the plan gets (srp.Robot), or None for a task plan only."""
+        if robot is not None and not isinstance(robot, Robot):
+            raise bad("PlanOptions.robot must be srp.Robot")
+        self._robot = robot
+        self.robot = None if robot is None else robot._handle
+
+    def set_goal_near_pairs(self, pairs):
+        """The goal's declared near pairs [(parent_id, child_id), ...] or None."""
+        arr, n = int_pairs(pairs, "PlanOptions.goal_near_pairs")
+        self._pairs = arr
+        self.goal_near_pairs = arr
+        self.num_goal_near_pairs = n
+
+
+class TaskPlan(Handle):
+    """srp_task_plan: an immutable plan (may be read from many threads)."""
+
+    _ctype = _ffi.srp_task_plan
+    _destroy = "srp_task_plan_destroy"
+
+    def action_count(self):
+        """srp_task_plan_action_count."""
+        return get_count(lib().srp_task_plan_action_count, self._handle)
+
+    __len__ = action_count
+
+    def action(self, index):
+        """srp_task_plan_action as a PlanAction record (object indices into the initial scene)."""
+        a = sized(_ffi.srp_plan_action)
+        check(lib().srp_task_plan_action(self._handle, int(index), ctypes.byref(a)))
+        return to_record(a, "PlanAction")
+
+    def actions(self):
+        return [self.action(i) for i in range(self.action_count())]
+
+    def action_arg(self, index, arg_index):
+        """srp_task_plan_action_arg: (PDDL object name, catalog id or -1)."""
+        name = ctypes.c_char_p()
+        object_id = ctypes.c_int32(-1)
+        check(lib().srp_task_plan_action_arg(self._handle, int(index), int(arg_index), ctypes.byref(name),
+                                             ctypes.byref(object_id)))
+        return text(name.value), object_id.value
+
+    def stats(self):
+        """srp_task_plan_stats as a PlanStats record."""
+        s = sized(_ffi.srp_plan_stats)
+        check(lib().srp_task_plan_stats(self._handle, ctypes.byref(s)))
+        return to_record(s, "PlanStats")
+
+    def problem_pddl(self):
+        """srp_task_plan_problem_pddl."""
+        return get_string(lib().srp_task_plan_problem_pddl, self._handle)
+
+    def write_pddl(self, directory):
+        """srp_task_plan_write_pddl: domain.pddl and problem.pddl into directory."""
+        check(lib().srp_task_plan_write_pddl(self._handle, path_arg(directory)))
+
+    # ---- motion of a plan made with a robot (PlanOptions.robot) ----
+    def motion(self, action):
+        """srp_task_plan_motion as an ActionMotion record (NotFoundError without a robot)."""
+        m = sized(_ffi.srp_action_motion)
+        check(lib().srp_task_plan_motion(self._handle, int(action), ctypes.byref(m)))
+        return to_record(m, "ActionMotion")
+
+    def segment(self, action, segment):
+        """srp_task_plan_segment as a MotionSegment record; action -1 = the return home."""
+        s = sized(_ffi.srp_motion_segment)
+        check(lib().srp_task_plan_segment(self._handle, int(action), int(segment), ctypes.byref(s)))
+        return to_record(s, "MotionSegment")
+
+    def segment_points(self, action, segment):
+        """srp_task_plan_segment_points: (times (n,), positions (n, dof), velocities (n, dof)),
+        float64, seconds and joint units."""
+        info = self.segment(action, segment)
+        times = np.zeros(info.num_points, np.float64)
+        pos = np.zeros((info.num_points, info.dof), np.float64)
+        vel = np.zeros((info.num_points, info.dof), np.float64)
+        dp = ctypes.POINTER(ctypes.c_double)
+        check(lib().srp_task_plan_segment_points(self._handle, int(action), int(segment),
+                                                 times.ctypes.data_as(dp), pos.ctypes.data_as(dp),
+                                                 vel.ctypes.data_as(dp), info.num_points))
+        return times, pos, vel
+
+    def replans(self):
+        """srp_task_plan_replans: task-level replans the motion needed."""
+        n = ctypes.c_int32(0)
+        check(lib().srp_task_plan_replans(self._handle, ctypes.byref(n)))
+        return n.value
+
+
+def plan(catalog, initial, goal, domain=None, options=None):
+    """srp_plan: a TaskPlan from the initial Scene to the relations of the goal Scene. domain: a
+    Domain or None (built-in); options: PlanOptions or None."""
+    if options is not None and not isinstance(options, PlanOptions):
+        raise bad("plan: options must be srp.PlanOptions")
+    out = TaskPlan._out()
+    args = (handle_arg(catalog, Catalog, "plan: catalog"), handle_arg(initial, Scene, "plan: initial"),
+            handle_arg(goal, Scene, "plan: goal"), handle_arg(domain, Domain, "plan: domain", True))
+    check(lib().srp_plan(*args, options, ctypes.byref(out)))
+    return TaskPlan._adopt(out)

@@ -1,0 +1,156 @@
+//! Links libsrp and generates the layout tests.
+//!
+//! Linking: SRP_LIB_DIR (the folder holding libsrp.so), else `pkg-config srp`, else the linker's
+//! default paths. The folder is passed on to dependents as DEP_SRP_LIB_DIR and as an rpath for this
+//! package's tests.
+//!
+//! Layout tests: the struct names and fields of the header (SRP_INCLUDE_DIR/srp/srp.h, default
+//! ../../../include) are read, a C program printing their sizeof/alignof/offsetof is compiled with
+//! the system C compiler ($CC or cc) and run, and its output becomes OUT_DIR/layout_tests.rs.
+use std::env;
+use std::fmt::Write as _;
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn main() {
+    println!("cargo:rerun-if-env-changed=SRP_LIB_DIR");
+    println!("cargo:rerun-if-env-changed=SRP_INCLUDE_DIR");
+    println!("cargo:rerun-if-env-changed=CC");
+    link();
+    let out = PathBuf::from(env::var("OUT_DIR").unwrap());
+    let tests = match layout_tests(&out) {
+        Ok(t) => t,
+        Err(e) => {
+            println!("cargo:warning=srp-sys layout tests not generated: {e}");
+            format!("#[test] fn layout_unchecked() {{ panic!({:?}); }}\n", e)
+        }
+    };
+    fs::write(out.join("layout_tests.rs"), tests).unwrap();
+}
+
+fn link() {
+    let dir = env::var("SRP_LIB_DIR").ok().filter(|d| !d.is_empty()).or_else(|| {
+        let o = Command::new("pkg-config").args(["--variable=libdir", "srp"]).output().ok()?;
+        let s = String::from_utf8(o.stdout).ok()?.trim().to_string();
+        (o.status.success() && !s.is_empty()).then_some(s)
+    });
+    if let Some(dir) = dir {
+        println!("cargo:rustc-link-search=native={dir}");
+        println!("cargo:rustc-link-arg=-Wl,-rpath,{dir}");
+        println!("cargo:lib_dir={dir}");
+    }
+    println!("cargo:rustc-link-lib=dylib=srp");
+}
+
+/// (struct name, field names) of every `typedef struct NAME { ... } NAME;` in the header.
+fn header_structs(text: &str) -> Vec<(String, Vec<String>)> {
+    let mut clean = String::new();
+    let mut rest = text;
+    while let Some(i) = rest.find("/*") {
+        clean.push_str(&rest[..i]);
+        rest = rest[i..].find("*/").map_or("", |j| &rest[i + j + 2..]);
+    }
+    clean.push_str(rest);
+    let clean: String = clean.lines().map(|l| l.split("//").next().unwrap()).collect::<Vec<_>>().join("\n");
+    let mut out = Vec::new();
+    let mut rest = clean.as_str();
+    while let Some(i) = rest.find("typedef struct") {
+        rest = &rest[i + "typedef struct".len()..];
+        let (Some(open), Some(semi)) = (rest.find('{'), rest.find(';')) else { continue };
+        if semi < open {
+            continue; // an opaque handle: typedef struct X X;
+        }
+        let name = rest[..open].trim().to_string();
+        let close = rest.find('}').unwrap();
+        let mut fields = Vec::new();
+        for decl in rest[open + 1..close].split(';') {
+            let decl = decl.trim().replace("const ", "");
+            if let (Some(a), Some(b)) = (decl.find("(*"), decl.find(')')) {
+                // An inline function pointer: ret (*name)(args).
+                fields.push(decl[a + 2..b].trim().to_string());
+                continue;
+            }
+            let Some(sp) = decl.find(char::is_whitespace) else { continue };
+            for d in decl[sp..].split(',') {
+                let d = d.trim().trim_start_matches('*').trim();
+                let ident: String = d.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+                if !ident.is_empty() {
+                    fields.push(ident);
+                }
+            }
+        }
+        out.push((name, fields));
+        rest = &rest[close..];
+    }
+    out
+}
+
+/// C field names that are Rust keywords: srp-sys spells them as raw identifiers (r#type).
+const RUST_KEYWORDS: &[&str] = &[
+    "as", "break", "const", "continue", "crate", "else", "enum", "extern", "false", "fn", "for", "if", "impl", "in",
+    "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return", "self", "static", "struct", "super", "trait",
+    "true", "type", "unsafe", "use", "where", "while", "async", "await", "dyn", "abstract", "become", "box", "do",
+    "final", "macro", "override", "priv", "typeof", "unsized", "virtual", "yield", "try", "gen",
+];
+
+fn layout_tests(out: &Path) -> Result<String, String> {
+    let manifest = PathBuf::from(env::var("CARGO_MANIFEST_DIR").unwrap());
+    let include = env::var("SRP_INCLUDE_DIR").map(PathBuf::from).unwrap_or_else(|_| manifest.join("../../../include"));
+    let header = include.join("srp/srp.h");
+    println!("cargo:rerun-if-changed={}", header.display());
+    let text = fs::read_to_string(&header).map_err(|e| format!("{}: {e}", header.display()))?;
+    let structs = header_structs(&text);
+    if structs.is_empty() {
+        return Err(format!("no structs found in {}", header.display()));
+    }
+    let mut c = String::from("#include <stddef.h>\n#include <stdio.h>\n#include <srp/srp.h>\nint main(void) {\n");
+    for (name, fields) in &structs {
+        writeln!(c, "  printf(\"{name} %zu %zu\\n\", sizeof({name}), _Alignof({name}));").unwrap();
+        for f in fields {
+            writeln!(c, "  printf(\"{name}.{f} %zu\\n\", offsetof({name}, {f}));").unwrap();
+        }
+    }
+    c.push_str("  return 0;\n}\n");
+    let src = out.join("srp_layout.c");
+    let exe = out.join("srp_layout");
+    fs::write(&src, c).unwrap();
+    let cc = env::var("CC").unwrap_or_else(|_| "cc".into());
+    let status = Command::new(&cc)
+        .arg("-std=c11")
+        .arg("-I")
+        .arg(&include)
+        .arg(&src)
+        .arg("-o")
+        .arg(&exe)
+        .status()
+        .map_err(|e| format!("running {cc}: {e}"))?;
+    if !status.success() {
+        return Err(format!("{cc} failed on {}", src.display()));
+    }
+    let o = Command::new(&exe).output().map_err(|e| format!("{}: {e}", exe.display()))?;
+    let printed = String::from_utf8_lossy(&o.stdout).to_string();
+    let mut rs = String::from("// Generated by srp-sys/build.rs from the C compiler's view of srp.h.\n");
+    let mut current = String::new();
+    for line in printed.lines() {
+        let parts: Vec<&str> = line.split_whitespace().collect();
+        if let [name, size, align] = parts[..] {
+            if !current.is_empty() {
+                rs.push_str("}\n");
+            }
+            current = name.to_string();
+            writeln!(rs, "#[test]\n#[allow(non_snake_case)]\nfn layout_{name}() {{").unwrap();
+            writeln!(rs, "    assert_eq!(core::mem::size_of::<crate::{name}>(), {size}, \"sizeof({name})\");").unwrap();
+            writeln!(rs, "    assert_eq!(core::mem::align_of::<crate::{name}>(), {align}, \"alignof({name})\");")
+                .unwrap();
+        } else if let [path, offset] = parts[..] {
+            let (name, field) = path.split_once('.').unwrap();
+            let field = if RUST_KEYWORDS.contains(&field) { format!("r#{field}") } else { field.to_string() };
+            writeln!(rs, "    assert_eq!(core::mem::offset_of!(crate::{name}, {field}), {offset}, \"offsetof({name}, {field})\");").unwrap();
+        }
+    }
+    if !current.is_empty() {
+        rs.push_str("}\n");
+    }
+    Ok(rs)
+}

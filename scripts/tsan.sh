@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# ThreadSanitizer over the concurrency test (README "Hardening"). Not part of scripts/test.sh / CI:
+# TSan needs its own instrumented build of the whole library (about 8 minutes on CI's machine),
+# which would take CI past its time budget. Builds only what test_concurrency needs, with clang
+# and -DSRP_TSAN=ON, in build-tsan (BUILD_DIR overrides), then runs it. Exits non-zero on a race.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${BUILD_DIR:-$root/build-tsan}"
+"$root/scripts/install-deps.sh"
+launcher=()
+if command -v ccache >/dev/null 2>&1; then
+  export CCACHE_BASEDIR="$root"
+  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+  -DCMAKE_CXX_COMPILER=clang++ -DSRP_TSAN=ON -DSRP_BUILD_BENCH=OFF "${launcher[@]}" >"$build.configure.log" 2>&1 \
+  || { cat "$build.configure.log"; exit 1; }
+cmake --build "$build" -j"$(nproc)" --target test_concurrency
+
+# Mesa's llvmpipe (OSMesa) runs its own, uninstrumented threads; races inside it are not ours.
+supp="$build/tsan.supp"
+cat >"$supp" <<'SUPP'
+called_from_lib:libgallium
+called_from_lib:libOSMesa
+called_from_lib:libLLVM
+SUPP
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp"
+cd "$build"
+# clang 14's TSan cannot map its shadow memory under the high ASLR entropy of recent kernels
+# ("unexpected memory mapping"); running without address randomisation avoids that.
+run=("$build/bin/test_concurrency")
+if command -v setarch >/dev/null 2>&1 && setarch "$(uname -m)" -R true 2>/dev/null; then
+  run=(setarch "$(uname -m)" -R "${run[@]}")
+fi
+"${run[@]}"
+echo "== tsan: test_concurrency passed under ThreadSanitizer"

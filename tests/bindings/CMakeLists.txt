@@ -1,0 +1,44 @@
+# Bindings and install tests (README "Bindings and install"):
+#   bindings_drift     include/srp/srp.h against the Python and Rust declarations (stdlib Python)
+#   install_consumer   cmake --install into a scratch prefix + a separate C consumer (CMake, pkg-config)
+#   python_bindings    the pytest suite of bindings/python on this build's libsrp.so (skips without
+#                      numpy/pytest)
+#   python_pip_install pip install of bindings/python into a venv, offline; library found in its prefix
+#   rust_bindings      cargo test --offline + the example, target dir inside this build folder
+# The ones that load libsrp.so from an uninstrumented program (Python, cargo, the consumer) are not
+# registered in sanitizer builds: the sanitized libsrp.so expects the runtime in the executable.
+find_program(SRP_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(SRP_PYTHON3 NAMES python3)
+find_program(SRP_CARGO NAMES cargo HINTS $ENV{HOME}/.cargo/bin $ENV{CARGO_HOME}/bin)
+set(work ${CMAKE_BINARY_DIR}/test-work)
+
+if(SRP_PYTHON3)
+  add_test(NAME bindings_drift COMMAND ${SRP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_bindings.py ${CMAKE_SOURCE_DIR})
+endif()
+
+if(NOT (SRP_SANITIZE OR SRP_TSAN OR SRP_FUZZ))
+  add_test(NAME install_consumer
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+            -DWORK=${work}/install_consumer -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -DC_COMPILER=${CMAKE_C_COMPILER}
+            -P ${CMAKE_SOURCE_DIR}/tests/consumer/run_consumer.cmake)
+  set_tests_properties(install_consumer PROPERTIES TIMEOUT 120)
+
+  if(SRP_PYTHON3)
+    add_test(NAME python_bindings
+      COMMAND ${SRP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/run_python.py pytest $<TARGET_FILE:srp>
+              ${CMAKE_SOURCE_DIR} ${work}/python_bindings)
+    add_test(NAME python_pip_install
+      COMMAND ${SRP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/run_python.py pip $<TARGET_FILE:srp>
+              ${CMAKE_SOURCE_DIR} ${work}/python_pip_install)
+    set_tests_properties(python_bindings python_pip_install PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  endif()
+
+  if(SRP_CARGO)
+    add_test(NAME rust_bindings
+      COMMAND ${CMAKE_COMMAND} -DCARGO=${SRP_CARGO} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+              -DLIB_DIR=$<TARGET_FILE_DIR:srp> -DTARGET_DIR=${CMAKE_BINARY_DIR}/rust-target
+              -DWORK=${work}/rust_bindings -DC_COMPILER=${CMAKE_C_COMPILER}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cargo.cmake)
+    set_tests_properties(rust_bindings PROPERTIES TIMEOUT 900)
+  endif()
+endif()
