@@ -6,7 +6,11 @@
 # (CC=clang, -DSRP_FUZZ=ON) when it has no fuzzers yet. New corpus entries accumulate in
 # BUILD_DIR/fuzz-work/<target>/ between runs; a crash, leak, timeout or sanitizer report stops that
 # target, leaves the input in BUILD_DIR/fuzz-artifacts/<target>/ and makes this script exit 1.
-# Reproduce one with: BUILD_DIR/bin/fuzz_<target> <artifact>
+# Reproduce one with: BUILD_DIR/bin/fuzz_<target> <artifact>, then keep it in
+# tests/fuzz/regressions/<target>/ (ctest replays those; this script mutates them with the seeds).
+# FUZZ_SEED fixes libFuzzer's random seed (default: a fresh one each run) and FUZZ_RUNS stops each
+# target after that many inputs (SECONDS_PER_TARGET still caps it): with both, a run is the same
+# on every machine, which is how scripts/test.sh (CI) runs it.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$root/build-sanitize}"
@@ -36,14 +40,20 @@ for t in "${targets[@]}"; do
   work="$build/fuzz-work/$t"
   artifacts="$build/fuzz-artifacts/$t"
   log="$build/fuzz-work/$t.log"
+  regressions="$root/tests/fuzz/regressions/$t"
   mkdir -p "$work" "$artifacts"
+  extra=()
+  [ -n "${FUZZ_SEED:-}" ] && extra+=("-seed=$FUZZ_SEED")
+  [ -n "${FUZZ_RUNS:-}" ] && extra+=("-runs=$FUZZ_RUNS")
+  corpora=("$work" "$seeds")
+  [ -d "$regressions" ] && corpora+=("$regressions")
   # -timeout: one input taking over 10 s is a hang; -rss_limit_mb: 2 GiB is an allocation bug.
   if "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
-      -artifact_prefix="$artifacts/" "$work" "$seeds" >"$log" 2>&1; then
+      ${extra[@]+"${extra[@]}"} -artifact_prefix="$artifacts/" "${corpora[@]}" >"$log" 2>&1; then
     runs="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)"
     cov="$(grep -o 'cov: [0-9]*' "$log" | tail -1 || true)"
     total_runs=$((total_runs + runs))
-    printf 'fuzz_%-16s ok: %8d runs in %ss, %s, corpus %d files\n' "$t" "$runs" "$seconds" "${cov:-cov: ?}" \
+    printf 'fuzz_%-16s ok: %8d runs (cap %ss), %s, corpus %d files\n' "$t" "$runs" "$seconds" "${cov:-cov: ?}" \
       "$(ls "$work" | wc -l)"
   else
     echo "fuzz_$t FAILED (log $log, artifacts in $artifacts):"

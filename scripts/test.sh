@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every test: installs what is missing, builds, runs the whole ctest suite (unit tests, the C ABI
 # test, the header and exported-symbol checks), then builds it again with clang under AddressSanitizer
-# + UndefinedBehaviorSanitizer, runs it there, and runs each libFuzzer target for FUZZ_SECONDS (8).
+# + UndefinedBehaviorSanitizer, runs it there, and runs each libFuzzer target for a fixed seed
+# and input count (FUZZ_SEED, FUZZ_RUNS).
 # Exits non-zero on any failure. SANITIZE_BUILD_DIR overrides the sanitizer build folder.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -25,7 +26,10 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1"
 export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 (cd "$sanitize_build" && ctest --output-on-failure -j"$jobs" --timeout 1800)
-# Each fuzzer for a few seconds over its seed corpus; any crash, leak or sanitizer report fails.
-echo "== fuzz (${FUZZ_SECONDS:-8} s per target; scripts/fuzz.sh SECONDS for longer runs)"
-BUILD_DIR="$sanitize_build" "$root/scripts/fuzz.sh" "${FUZZ_SECONDS:-8}"
+# Each fuzzer over its seeds and regressions for a fixed seed and input count (the same inputs on
+# every machine, so CI cannot fail by luck); any crash, hang, leak or sanitizer report fails.
+# Open-ended fuzzing with fresh seeds is scripts/fuzz.sh SECONDS.
+echo "== fuzz (seed ${FUZZ_SEED:-1}, ${FUZZ_RUNS:-4000} inputs per target, at most ${FUZZ_SECONDS:-120} s)"
+FUZZ_SEED="${FUZZ_SEED:-1}" FUZZ_RUNS="${FUZZ_RUNS:-4000}" BUILD_DIR="$sanitize_build" \
+  "$root/scripts/fuzz.sh" "${FUZZ_SECONDS:-120}"
 echo "== all tests passed"

@@ -201,6 +201,68 @@ TEST(Mesh, LoadErrorsNameTheFile) {
   EXPECT_EQ(load_mesh(dir + "/ok.ply", 1.0).num_triangles(), 1u);
 }
 
+TEST(Mesh, MalformedPlyFilesAreRejectedBeforeAssimp) {
+  // The shape of the input on which assimp's PLY reader never returns (fuzz_mesh): a property line
+  // running into face rows, no end_header.
+  const std::string dir = test::scratch_dir("mesh_ply_header");
+  std::string runaway = "ply\nformat ascii 1.0\nelement vertex 132\nproperty float x\nproperty float 3.0 24 23\n";
+  for (int i = 0; i < 200; ++i) runaway += "3 " + std::to_string(i) + " " + std::to_string(i + 1) + " 26\n";
+  write_text(dir + "/runaway.ply", runaway);
+  expect_error([&] { load_mesh(dir + "/runaway.ply", 1.0); }, SRP_E_FORMAT, {"runaway.ply", "header line 5"});
+
+  write_text(dir + "/no_end.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n");
+  expect_error([&] { load_mesh(dir + "/no_end.ply", 1.0); }, SRP_E_FORMAT, "no end_header");
+  write_text(dir + "/orphan.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n");
+  expect_error([&] { load_mesh(dir + "/orphan.ply", 1.0); }, SRP_E_FORMAT, "property before any element");
+  write_text(dir + "/no_format.ply", "ply\nelement vertex 0\nend_header\n");
+  expect_error([&] { load_mesh(dir + "/no_format.ply", 1.0); }, SRP_E_FORMAT, "no format line");
+
+  // A binary body cut short of what its fixed-size elements declare.
+  Mesh tri;
+  tri.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  tri.triangles = {{0, 1, 2}};
+  write_ply(tri, dir + "/tri.ply");
+  std::ifstream in(dir + "/tri.ply", std::ios::binary);
+  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t body = all.find("end_header\n") + 11;
+  std::string points = all.substr(0, body);
+  points.replace(points.find("element face 1\nproperty list uchar int vertex_indices\n"), 54, "");
+  write_text(dir + "/short.ply", points + all.substr(body, 20));  // 3 vertices need 36 bytes
+  expect_error([&] { load_mesh(dir + "/short.ply", 1.0); }, SRP_E_FORMAT, {"short.ply", "ends inside element 'vertex'"});
+  write_text(dir + "/cut_list.ply", all.substr(0, all.size() - 3));  // the face's last index cut
+  expect_error([&] { load_mesh(dir + "/cut_list.ply", 1.0); }, SRP_E_FORMAT, {"element 'face' instance 0", "runs past"});
+
+  // ASCII: a list count far past its uchar type (assimp would allocate it), a missing face.
+  const std::string ascii_head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                 "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                 "end_header\n0 0 0\n1 0 0\n0 1 0\n";
+  write_text(dir + "/huge_list.ply", ascii_head + "35555555555555 0 1 2\n");
+  expect_error([&] { load_mesh(dir + "/huge_list.ply", 1.0); }, SRP_E_FORMAT, {"huge_list.ply", "within uchar"});
+  write_text(dir + "/no_face.ply", ascii_head);
+  expect_error([&] { load_mesh(dir + "/no_face.ply", 1.0); }, SRP_E_FORMAT, {"'face' instance 0 of 1", "file ends"});
+  write_text(dir + "/ok_ascii.ply", ascii_head + "3 0 1 2\n");
+  EXPECT_EQ(load_mesh(dir + "/ok_ascii.ply", 1.0).num_triangles(), 1u);
+}
+
+TEST(Mesh, PlyPolygonsAreFanTriangulatedAndLinesDropped) {
+  // A unit square as one quad plus a pentagon cap and a stray two-index "face" (a line).
+  const std::string dir = test::scratch_dir("mesh_ply_polygons");
+  write_text(dir + "/poly.ply",
+             "ply\r\nformat ascii 1.0\r\ncomment CRLF line ends\r\nelement vertex 6\r\nproperty float x\r\n"
+             "property float y\r\nproperty float z\r\nelement face 3\r\nproperty list uchar int vertex_indices\r\n"
+             "end_header\r\n0 0 0\r\n1 0 0\r\n1 1 0\r\n0 1 0\r\n0.5 1.5 0\r\n0 0 1\r\n"
+             "4 0 1 2 3\r\n5 0 1 2 4 3\r\n2 0 5\r\n");
+  const Mesh m = load_mesh(dir + "/poly.ply", 1.0);
+  EXPECT_EQ(m.num_vertices(), 6u);
+  ASSERT_EQ(m.num_triangles(), 2u + 3u);
+  EXPECT_EQ(m.triangles[0], (std::array<uint32_t, 3>{0, 1, 2}));
+  EXPECT_EQ(m.triangles[1], (std::array<uint32_t, 3>{0, 2, 3}));
+  double area = 0;  // quad 1 + pentagon 1.25, all in z = 0, counter-clockwise
+  for (const auto& t : m.triangles)
+    area += 0.5 * (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).z();
+  EXPECT_NEAR(area, 2.25, 1e-6);
+}
+
 TEST(Mesh, WritePlyRoundTripsExactly) {
   const std::string dir = test::scratch_dir("mesh_roundtrip");
   Mesh s = test::make_sphere(0.0731f, 12, 24);

@@ -2,6 +2,7 @@
 #include "model/mesh.hpp"
 
 #include "core/error.hpp"
+#include "model/ply_check.hpp"
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -14,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <unordered_map>
 
 namespace srp {
 
@@ -96,6 +98,44 @@ void validate_mesh(const Mesh& mesh, const std::string& what) {
                                " of " + std::to_string(n));
 }
 
+namespace {
+
+// A sub-mesh placed in the file's frame by the node hierarchy (one per node reference).
+struct MeshInstance {
+  unsigned mesh;
+  aiMatrix4x4 to_file;
+};
+
+void collect_instances(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, int depth,
+                       const std::string& path, std::vector<MeshInstance>& out) {
+  if (depth > 256) fail(SRP_E_FORMAT, path + ": node hierarchy deeper than 256");
+  const aiMatrix4x4 to_file = parent * node.mTransformation;
+  for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+    if (node.mMeshes[k] >= scene.mNumMeshes)
+      fail(SRP_E_FORMAT, path + ": node '" + node.mName.C_Str() + "' uses mesh " + std::to_string(node.mMeshes[k]) +
+                             " of " + std::to_string(scene.mNumMeshes));
+    out.push_back({node.mMeshes[k], to_file});
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c)
+    if (node.mChildren[c]) collect_instances(scene, *node.mChildren[c], to_file, depth + 1, path, out);
+}
+
+// Vertices are welded when position and colour are bitwise equal (what STL and OBJ importers
+// duplicate per face corner); normals and texture coordinates are not kept, so they do not split.
+struct VertexKey {
+  uint32_t bits[4];  // x, y, z as float bits; colour packed in the fourth
+  bool operator==(const VertexKey& o) const { return std::memcmp(bits, o.bits, sizeof bits) == 0; }
+};
+struct VertexKeyHash {
+  size_t operator()(const VertexKey& k) const {
+    uint64_t h = 1469598103934665603ull;
+    for (uint32_t b : k.bits) h = (h ^ b) * 1099511628211ull;
+    return size_t(h);
+  }
+};
+
+}  // namespace
+
 Mesh load_mesh(const std::string& path, double unit_scale) {
   namespace fs = std::filesystem;
   if (!std::isfinite(unit_scale) || unit_scale <= 0)
@@ -104,50 +144,64 @@ Mesh load_mesh(const std::string& path, double unit_scale) {
   if (!fs::exists(path, ec)) fail(SRP_E_NOT_FOUND, path + ": no such mesh file");
   if (!fs::is_regular_file(path, ec)) fail(SRP_E_IO, path + ": not a regular file");
 
+  if (looks_like_ply(path)) check_ply_file(path);
+
   Assimp::Importer importer;
-  // PreTransformVertices bakes the node hierarchy into the vertices (glTF/OBJ scene graphs);
-  // JoinIdenticalVertices turns STL's per-face vertices back into a shared, indexed mesh.
-  // ValidateDataStructure runs first and rejects what the importers let through (face indices past
-  // the vertex count in a PLY, say), which the later steps would otherwise read out of bounds.
-  const unsigned flags = aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                         aiProcess_PreTransformVertices;
-  const aiScene* scene = importer.ReadFile(path, flags);
+  // Only ValidateDataStructure runs inside assimp: it rejects what the importers let through (face
+  // indices past the vertex count, say) with an error. Debian builds assimp with its internal
+  // assertions on, and its Triangulate / JoinIdenticalVertices / PreTransformVertices steps abort
+  // the process on some malformed inputs (found by fuzz_mesh), so those three jobs are done here:
+  // node transforms baked into the vertices, polygons fan-triangulated (exact for the convex faces
+  // of scanned and CAD meshes), identical vertices welded.
+  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
   if (!scene) fail(SRP_E_FORMAT, path + ": " + importer.GetErrorString());
 
-  Mesh mesh;
+  std::vector<MeshInstance> instances;
+  if (scene->mRootNode) collect_instances(*scene, *scene->mRootNode, aiMatrix4x4(), 0, path, instances);
   bool any_color = false;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) any_color |= scene->mMeshes[m]->HasVertexColors(0);
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* am = scene->mMeshes[m];
-    const uint32_t base = uint32_t(mesh.vertices.size());
+  for (const MeshInstance& inst : instances) any_color |= scene->mMeshes[inst.mesh]->HasVertexColors(0);
+
+  Mesh mesh;
+  std::unordered_map<VertexKey, uint32_t, VertexKeyHash> welded;
+  std::vector<uint32_t> remap;  // this instance's vertex -> welded index
+  size_t raw_vertices = 0;
+  for (const MeshInstance& inst : instances) {
+    const aiMesh* am = scene->mMeshes[inst.mesh];
+    if (!am) continue;
     const bool has_color = am->HasVertexColors(0);
-    for (unsigned v = 0; v < am->mNumVertices; ++v) {
-      const aiVector3D& p = am->mVertices[v];
-      mesh.vertices.emplace_back(float(p.x * unit_scale), float(p.y * unit_scale), float(p.z * unit_scale));
+    remap.assign(am->mNumVertices, 0);
+    for (unsigned v = 0; v < am->mNumVertices; ++v, ++raw_vertices) {
+      const aiVector3D p = inst.to_file * am->mVertices[v];
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        fail(SRP_E_FORMAT, path + ": vertex " + std::to_string(base + v) + " is not finite");
-      if (any_color) {
-        std::array<uint8_t, 3> c{200, 200, 200};  // sub-meshes without colour get neutral grey
-        if (has_color) {
-          const aiColor4D& a = am->mColors[0][v];
-          const float ch[3] = {a.r, a.g, a.b};
-          for (int k = 0; k < 3; ++k) c[size_t(k)] = uint8_t(std::lround(std::clamp(ch[k], 0.f, 1.f) * 255.f));
-        }
-        mesh.colors.push_back(c);
+        fail(SRP_E_FORMAT, path + ": vertex " + std::to_string(raw_vertices) + " is not finite");
+      const Eigen::Vector3f pos(float(p.x * unit_scale), float(p.y * unit_scale), float(p.z * unit_scale));
+      std::array<uint8_t, 3> c{200, 200, 200};  // sub-meshes without colour get neutral grey
+      if (has_color) {
+        const aiColor4D& a = am->mColors[0][v];
+        const float ch[3] = {a.r, a.g, a.b};
+        for (int k = 0; k < 3; ++k)
+          c[size_t(k)] = uint8_t(std::lround(std::clamp(std::isfinite(ch[k]) ? ch[k] : 0.f, 0.f, 1.f) * 255.f));
       }
+      VertexKey key{};
+      std::memcpy(key.bits, pos.data(), 12);
+      if (any_color) key.bits[3] = uint32_t(c[0]) | uint32_t(c[1]) << 8 | uint32_t(c[2]) << 16;
+      const auto [it, added] = welded.emplace(key, uint32_t(mesh.vertices.size()));
+      if (added) {
+        mesh.vertices.push_back(pos);
+        if (any_color) mesh.colors.push_back(c);
+      }
+      remap[v] = it->second;
     }
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines left by Triangulate
-      std::array<uint32_t, 3> tri;
-      for (int k = 0; k < 3; ++k) {
+      if (face.mNumIndices < 3 || !face.mIndices) continue;  // points and lines
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
         if (face.mIndices[k] >= am->mNumVertices)
-          fail(SRP_E_FORMAT, path + ": face " + std::to_string(f) + " of sub-mesh " + std::to_string(m) +
+          fail(SRP_E_FORMAT, path + ": face " + std::to_string(f) + " of sub-mesh " + std::to_string(inst.mesh) +
                                  " uses vertex " + std::to_string(face.mIndices[k]) + " of " +
                                  std::to_string(am->mNumVertices));
-        tri[size_t(k)] = base + face.mIndices[k];
-      }
-      mesh.triangles.push_back(tri);
+      for (unsigned k = 1; k + 1 < face.mNumIndices; ++k)
+        mesh.triangles.push_back({remap[face.mIndices[0]], remap[face.mIndices[k]], remap[face.mIndices[k + 1]]});
     }
   }
   if (mesh.triangles.empty()) fail(SRP_E_FORMAT, path + ": mesh has no triangles");

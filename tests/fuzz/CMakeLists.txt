@@ -31,6 +31,12 @@ add_custom_command(
 add_custom_target(fuzz_corpus ALL DEPENDS ${SRP_FUZZ_CORPUS}/.stamp)
 
 # ctest replays every seed through its target (seconds): the corpora stay valid and crash-free.
+# tests/fuzz/regressions/<name>/ keeps the inputs that once crashed or hung a target (named after
+# what they did); they are replayed too, and scripts/fuzz.sh mutates them along with the seeds.
 foreach(name ${SRP_FUZZ_TARGETS})
   add_test(NAME fuzz_${name}_seeds COMMAND fuzz_${name} -runs=0 ${SRP_FUZZ_CORPUS}/${name})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+    add_test(NAME fuzz_${name}_regressions
+             COMMAND fuzz_${name} -runs=0 -timeout=10 ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+  endif()
 endforeach()
