@@ -190,6 +190,10 @@ Cflags: -I${includedir}
 ]=])
 install(FILES ${CMAKE_BINARY_DIR}/install/srp.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
+option(SRP_BUILD_EXAMPLES "Build the C examples in examples/" ON)
+if(SRP_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
 if(SRP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

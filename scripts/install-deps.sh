@@ -8,7 +8,7 @@ PACKAGES=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libmeshoptimizer-dev nlohmann-json3-dev libbullet-dev liburdfdom-dev
   libgtest-dev googletest
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev valgrind libpng-dev
   python3-numpy python3-pytest python3-pip python3-setuptools python3-venv
 )
 missing=()

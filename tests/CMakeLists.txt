@@ -58,3 +58,8 @@ endif()
 if(TARGET c_execute_test)
   target_compile_definitions(c_execute_test PRIVATE SRP_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 endif()
+
+# ---- The C examples (examples/), run as a user would: tests/examples/ ---------------------------
+if(SRP_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
