@@ -18,7 +18,7 @@ seconds="${1:-60}"
 shift || true
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(catalog_json scene_json detections_json bop_json pddl mesh image)
+  targets=(catalog_json scene_json detections_json bop_json pddl mesh urdf image)
 fi
 
 if [ ! -x "$build/bin/fuzz_${targets[0]}" ]; then

@@ -2,11 +2,12 @@
 # They link the library built with -fsanitize=fuzzer-no-link,address,undefined (top CMakeLists.txt)
 # and add libFuzzer's main. fuzz_seeds writes their seed corpora into build/fuzz-corpus/<name>/ at
 # build time from the bundled data; scripts/test.sh runs each for a few seconds, scripts/fuzz.sh longer.
-set(SRP_FUZZ_INTERNAL catalog_json scene_json detections_json bop_json pddl mesh)
+set(SRP_FUZZ_INTERNAL catalog_json scene_json detections_json bop_json pddl mesh urdf)
 foreach(name ${SRP_FUZZ_INTERNAL})
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE srp_internal)
 endforeach()
+target_compile_definitions(fuzz_urdf PRIVATE SRP_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 # Image views go through the C ABI (srp_frame_validate, srp_estimate, srp_render in libsrp.so).
 add_executable(fuzz_image fuzz_image.cpp)
 target_link_libraries(fuzz_image PRIVATE srp)
@@ -26,7 +27,8 @@ add_custom_command(
           ${CMAKE_SOURCE_DIR}
   COMMAND ${CMAKE_COMMAND} -E touch ${SRP_FUZZ_CORPUS}/.stamp
   DEPENDS fuzz_seeds ${CMAKE_SOURCE_DIR}/data/demo_scene.json ${CMAKE_SOURCE_DIR}/data/tray_init.json
-          ${CMAKE_SOURCE_DIR}/data/tray_goal.json
+          ${CMAKE_SOURCE_DIR}/data/tray_goal.json ${CMAKE_SOURCE_DIR}/data/robots/fetch_like.urdf
+          ${CMAKE_SOURCE_DIR}/data/robots/fetch_like.robot.json
   COMMENT "Writing the fuzz seed corpora into ${SRP_FUZZ_CORPUS}")
 add_custom_target(fuzz_corpus ALL DEPENDS ${SRP_FUZZ_CORPUS}/.stamp)
 

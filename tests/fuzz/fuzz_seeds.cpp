@@ -172,6 +172,19 @@ int main(int argc, char** argv) {
       put(out / "mesh", "seed_box.off", std::string(1, '\3') + off_text(box));
     }
 
+    // Robots: "CONFIG \0 URDF" (fuzz_urdf); an empty config part stands for the bundled one.
+    {
+      const std::string urdf = read_text(src / "data" / "robots" / "fetch_like.urdf");
+      const std::string config = read_text(src / "data" / "robots" / "fetch_like.robot.json");
+      put(out / "urdf", "seed_fetch_like", config + std::string(1, '\0') + urdf);
+      put(out / "urdf", "seed_urdf_only", std::string(1, '\0') + urdf);
+      put(out / "urdf", "seed_two_links",
+          std::string(R"({"urdf": "fetch_like.urdf", "arm_joints": ["j"], "end_effector_link": "b"})") + '\0' +
+              R"(<robot name="r"><link name="a"/><link name="b"><collision><geometry><box size="0.1 0.1 0.1"/>)"
+              R"(</geometry></collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/>)"
+              R"(<axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint></robot>)");
+    }
+
     // Images: fuzz_image's layout is a flags byte then fields; random bytes after each flag value.
     {
       std::mt19937 rng(7);
