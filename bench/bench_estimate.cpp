@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -101,6 +102,7 @@ int main(int argc, char** argv) {
     cam.height = 480;
     const int ids[5] = {3, 4, 5, 6, 7};
     Tally fast, paper;
+    std::optional<SyntheticFrame> first_frame;
     for (int s = 0; s < n_scenes; ++s) {
       Rng rng(mix_seed(2024, uint64_t(s)));
       std::vector<SceneObject> objs;
@@ -118,6 +120,7 @@ int main(int argc, char** argv) {
       }
       const Pose cft = camera_from_table_looking_down(rng.uniform(0.8, 1.0), rng.uniform(40, 60));
       const SyntheticFrame f = render_synthetic_frame(cat, objs, cam, cft, 0.0015, 0.01, uint64_t(s));
+      if (s == 0) first_frame = f;
       for (int config = 0; config < 2; ++config) {
         if (config == 1 && s >= n_paper) break;
         EstimateOptions o = config == 0 ? EstimateOptions{} : paper_options(threads);
@@ -130,6 +133,32 @@ int main(int argc, char** argv) {
       }
     }
     out["synthetic_4_objects"] = {fast.summary("default"), paper.summary("paper_budget_full_roi")};
+
+    // ---- Time budget: the paper's budget (several seconds here) cut at 0.5, 1 and 2 s. -------------
+    if (first_frame) {
+      json budgets = json::array();
+      double worst_overrun = 0;
+      for (double budget : {0.5, 1.0, 2.0}) {
+        EstimateOptions o = paper_options(threads);
+        o.time_budget_s = budget;
+        o.timeout_returns_best = true;
+        std::string outcome = "finished";
+        const auto t0 = std::chrono::steady_clock::now();
+        try {
+          const EstimateResult r = estimate_scene(first_frame->depth, cam, cat, first_frame->detections,
+                                                  int(first_frame->detections.size()), o);
+          if (r.timed_out) outcome = "best finished hypothesis";
+        } catch (const Error& e) {
+          if (e.code() != SRP_E_TIMEOUT) throw;
+          outcome = "SRP_E_TIMEOUT";
+        }
+        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        worst_overrun = std::max(worst_overrun, secs / budget - 1);
+        budgets.push_back({{"budget_s", budget}, {"seconds", secs}, {"outcome", outcome}});
+      }
+      out["time_budget"] = {{"runs", budgets}, {"worst_overrun_fraction", worst_overrun},
+                            {"within_10_percent", worst_overrun <= 0.10}};
+    }
 
     // ---- Real YCB-Video frames. ------------------------------------------------------------------
     const std::string root = std::string(SRP_SHARED_DATA) + "/ycbv-dev";
