@@ -1,12 +1,14 @@
 // Manipulation benchmark (JSON on stdout): random tray-setting tasks from the benchmark world — the
 // goal a settled `tray` scene (a tray with 3-5 objects on/in/near it), the start the same objects
-// scattered upright on the table — planned with the bundled Fetch-like robot (task + motion) and
+// scattered upright on the table where the arm reaches from above — planned with the bundled Fetch-like robot (task + motion) and
 // executed open loop on the simulated robot. Reports the median motion-planning time per pick and
 // per place (target < 0.5 s), the success rate (target >= 95 %) with failures by category, and the
 // end-to-end seconds per task.  Usage: bench_motion [tasks=50] [seed=1]
 #include "core/error.hpp"
 #include "execute/closed_loop.hpp"
 #include "execute/sim_robot.hpp"
+#include "execute/tray_tasks.hpp"
+#include "motion/workspace.hpp"
 #include "model/tableware.hpp"
 #include "motion/task_and_motion.hpp"
 #include "perceive/synthetic_scene.hpp"
@@ -56,6 +58,8 @@ int main(int argc, char** argv) {
   const Catalog catalog = make_tableware();
   const sim::SceneSpec spec = sim::benchmark_set("tray").scene;
   const Pose camera_from_table = camera_from_table_looking_down(1.2, 50);
+  // The cluttered starts lie where the arm reaches from above, as the demo's do.
+  const motion::TableReach reach(robot, robot.table_from_base, execute::start_region());
   std::vector<double> pick_s, place_s, task_s, plan_s;
   std::map<std::string, int> failures;
   int succeeded = 0, replans = 0, actions = 0;
@@ -72,8 +76,8 @@ int main(int argc, char** argv) {
       for (const auto& o : goal_scene.objects)
         if (catalog.find(o.object_id)->support == Support::In && start.empty()) start.push_back(o);
         else ids.push_back(o.object_id);
-      const auto scattered = sim::scatter_upright(catalog, ids, Eigen::AlignedBox2d(Eigen::Vector2d(-0.5, -0.38), Eigen::Vector2d(0.5, 0.22)),
-                                                  rng, 0.02, start);
+      const auto scattered = sim::scatter_upright(catalog, ids, execute::start_region(), rng, 0.02, start,
+                                                  [&](const Eigen::Vector2d& xy, double) { return reach.reachable(xy); });
       start.insert(start.end(), scattered.begin(), scattered.end());
       const Scene init = to_scene(start, camera_from_table), goal = to_scene(goal_scene.objects, camera_from_table);
       const motion::TaskPlanner planner = [&](const Scene& from, const std::vector<std::string>& forbidden) {
@@ -110,6 +114,7 @@ int main(int argc, char** argv) {
   }
   nlohmann::json out;
   out["tasks"] = tasks;
+  out["start_region_reachable_fraction"] = reach.fraction();
   out["seed"] = seed;
   out["succeeded"] = succeeded;
   out["success_rate"] = tasks ? double(succeeded) / tasks : 0.0;

@@ -35,4 +35,31 @@ static int g_passed = 0, g_failed = 0;
     }                                                                               \
   } while (0)
 
+/* A frame over a float depth image of k's size (metres, no padding). */
+static inline void float_depth_frame(srp_frame *frame, const srp_intrinsics *k, const float *depth) {
+  srp_frame_init(frame);
+  frame->intrinsics = *k;
+  frame->depth.data = depth;
+  frame->depth.width = k->width;
+  frame->depth.height = k->height;
+  frame->depth.stride_bytes = k->width * (int32_t)sizeof(float);
+  frame->depth.format = SRP_DEPTH_F32;
+}
+
+/* The bounding box (x0, y0, x1, y1, inclusive) of `label` in a w x h label image; 0 when absent. */
+static inline int label_box(const int32_t *labels, int w, int h, int32_t label, int box[4]) {
+  int x, y, found = 0;
+  box[0] = w, box[1] = h, box[2] = -1, box[3] = -1;
+  for (y = 0; y < h; ++y)
+    for (x = 0; x < w; ++x)
+      if (labels[y * w + x] == label) {
+        found = 1;
+        if (x < box[0]) box[0] = x;
+        if (y < box[1]) box[1] = y;
+        if (x > box[2]) box[2] = x;
+        if (y > box[3]) box[3] = y;
+      }
+  return found;
+}
+
 #endif

@@ -39,7 +39,7 @@ int main(int argc, char **argv) {
   srp_estimate_options options;
   srp_scene *scene = NULL;
   srp_object_pose got;
-  int x, y, x0 = W, y0 = H, x1 = -1, y1 = -1, calls = 0;
+  int x0, y0, x1, y1, box[4], calls = 0;
   const double s = sin(0.35), c = cos(0.35);
 
   snprintf(path, sizeof path, "%s/tableware", dir);
@@ -62,23 +62,11 @@ int main(int argc, char **argv) {
   output.labels = labels;
   output.labels_capacity = W * H;
   CHECK(srp_render(catalog, &k, &truth, 1, NULL, &output) == SRP_OK);
-  for (y = 0; y < H; ++y)
-    for (x = 0; x < W; ++x)
-      if (labels[y * W + x] == 0) {
-        if (x < x0) x0 = x;
-        if (y < y0) y0 = y;
-        if (x > x1) x1 = x;
-        if (y > y1) y1 = y;
-      }
+  CHECK(label_box(labels, W, H, 0, box));
+  x0 = box[0], y0 = box[1], x1 = box[2], y1 = box[3];
   CHECK(x1 > x0 && y1 > y0);
 
-  srp_frame_init(&frame);
-  frame.intrinsics = k;
-  frame.depth.data = depth;
-  frame.depth.width = W;
-  frame.depth.height = H;
-  frame.depth.stride_bytes = W * (int32_t)sizeof(float);
-  frame.depth.format = SRP_DEPTH_F32;
+  float_depth_frame(&frame, &k, depth);
   memset(&det, 0, sizeof det);
   det.x = x0 - 3;
   det.y = y0 - 3;

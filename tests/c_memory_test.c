@@ -69,7 +69,7 @@ static int run_frame(const srp_catalog *catalog, int i, float *depth, int32_t *l
   srp_scene *scene = NULL;
   size_t needed = 0;
   char json[1 << 14];
-  int n, x, y, ok = 1;
+  int n, ok = 1;
   scene_of_frame(i, truth);
   memset(&output, 0, sizeof output);
   output.depth = depth;
@@ -79,30 +79,16 @@ static int run_frame(const srp_catalog *catalog, int i, float *depth, int32_t *l
   if (srp_render(catalog, &k, truth, OBJECTS, NULL, &output) != SRP_OK) return 1;
   memset(det, 0, sizeof det);
   for (n = 0; n < OBJECTS; ++n) {
-    int x0 = W, y0 = H, x1 = -1, y1 = -1;
-    for (y = 0; y < H; ++y)
-      for (x = 0; x < W; ++x)
-        if (labels[y * W + x] == n) {
-          if (x < x0) x0 = x;
-          if (y < y0) y0 = y;
-          if (x > x1) x1 = x;
-          if (y > y1) y1 = y;
-        }
-    if (x1 < x0) return 2;
-    det[n].x = x0 - 2;
-    det[n].y = y0 - 2;
-    det[n].width = x1 - x0 + 5;
-    det[n].height = y1 - y0 + 5;
+    int box[4];
+    if (!label_box(labels, W, H, n, box)) return 2;
+    det[n].x = box[0] - 2;
+    det[n].y = box[1] - 2;
+    det[n].width = box[2] - box[0] + 5;
+    det[n].height = box[3] - box[1] + 5;
     det[n].label = truth[n].object_id;
     det[n].score = 0.9 - 0.1 * n;
   }
-  srp_frame_init(&frame);
-  frame.intrinsics = k;
-  frame.depth.data = depth;
-  frame.depth.width = W;
-  frame.depth.height = H;
-  frame.depth.stride_bytes = W * (int32_t)sizeof(float);
-  frame.depth.format = SRP_DEPTH_F32;
+  float_depth_frame(&frame, &k, depth);
   srp_estimate_options_init(&options);
   options.particles = 40;
   options.iterations = 30;

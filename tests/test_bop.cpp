@@ -239,12 +239,12 @@ TEST(Bop, ResultsCsvErrorsNameLineAndField) {
   expect_error([&] { read_results_csv(dir + "/noheader.csv"); }, SRP_E_FORMAT, {"noheader.csv:1:", "header"});
   write_file(dir + "/empty.csv", "");
   expect_error([&] { read_results_csv(dir + "/empty.csv"); }, SRP_E_FORMAT, {"empty.csv", "header"});
-  expect_error([&] { read_results_csv(dir + "/absent.csv"); }, SRP_E_NOT_FOUND, {"absent.csv"});
+  expect_error([&] { read_results_csv(dir + "/absent.csv"); }, SRP_E_NOT_FOUND, "absent.csv");
 
   BopResult r;
   r.score = std::nan("");
-  expect_error([&] { write_results_csv({BopResult(), r}, dir + "/w.csv"); }, SRP_E_INVALID_ARG, {"results[1].score"});
-  expect_error([&] { write_results_csv({}, dir + "/no/such/w.csv"); }, SRP_E_IO, {"w.csv"});
+  expect_error([&] { write_results_csv({BopResult(), r}, dir + "/w.csv"); }, SRP_E_INVALID_ARG, "results[1].score");
+  expect_error([&] { write_results_csv({}, dir + "/no/such/w.csv"); }, SRP_E_IO, "w.csv");
 }
 
 TEST(Bop, MalformedJsonNamesFileImageAndField) {
@@ -277,7 +277,7 @@ TEST(Bop, MalformedJsonNamesFileImageAndField) {
   write_file(dir + "/gt_noR.json", R"({"5": [{"obj_id": 1, "cam_t_m2c": [0, 0, 500]}]})");
   expect_error([&] { read_scene_gt(dir + "/gt_noR.json"); }, SRP_E_FORMAT, {"gt_noR.json: image 5[0]", "cam_R_m2c"});
   write_file(dir + "/gt_inf.json", R"({"5": [{"obj_id": 1, "cam_R_m2c": )" + r9 + R"(, "cam_t_m2c": [0, 0, 1e999]}]})");
-  expect_error([&] { read_scene_gt(dir + "/gt_inf.json"); }, SRP_E_FORMAT, {"gt_inf.json"});
+  expect_error([&] { read_scene_gt(dir + "/gt_inf.json"); }, SRP_E_FORMAT, "gt_inf.json");
   write_file(dir + "/gt_obj2.json", R"({"5": {"obj_id": 1}})");
   expect_error([&] { read_scene_gt(dir + "/gt_obj2.json"); }, SRP_E_FORMAT, {"gt_obj2.json: image 5", "array"});
 
@@ -287,10 +287,10 @@ TEST(Bop, MalformedJsonNamesFileImageAndField) {
   write_file(dir + "/info2.json", R"({"7": [{"px_count_visib": "many"}]})");
   expect_error([&] { read_scene_gt_info(dir + "/info2.json"); }, SRP_E_FORMAT, {"info2.json: image 7[0]", "px_count_visib"});
 
-  expect_error([&] { read_scene_camera(dir + "/absent_camera.json"); }, SRP_E_NOT_FOUND, {"absent_camera.json"});
-  expect_error([&] { read_scene_gt(dir + "/absent_gt.json"); }, SRP_E_NOT_FOUND, {"absent_gt.json"});
-  expect_error([&] { read_scene_gt_info(dir + "/absent_info.json"); }, SRP_E_NOT_FOUND, {"absent_info.json"});
-  expect_error([&] { write_scene_gt({}, dir + "/no/such/gt.json"); }, SRP_E_IO, {"gt.json"});
+  expect_error([&] { read_scene_camera(dir + "/absent_camera.json"); }, SRP_E_NOT_FOUND, "absent_camera.json");
+  expect_error([&] { read_scene_gt(dir + "/absent_gt.json"); }, SRP_E_NOT_FOUND, "absent_gt.json");
+  expect_error([&] { read_scene_gt_info(dir + "/absent_info.json"); }, SRP_E_NOT_FOUND, "absent_info.json");
+  expect_error([&] { write_scene_gt({}, dir + "/no/such/gt.json"); }, SRP_E_IO, "gt.json");
 }
 
 TEST(Bop, ReadsYcbvDevScene) {

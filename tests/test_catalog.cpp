@@ -163,8 +163,8 @@ TEST(Catalog, JsonErrorsNameFileAndField) {
   expect_error(load_text(catalog_with(with_field("mesh", "\"nan.ply\""))), SRP_E_FORMAT,
                {"objects[0].mesh: ", "nan.ply: vertex 1 is not finite"});
 
-  expect_error([&] { load_catalog(dir + "/missing.json"); }, SRP_E_NOT_FOUND, {"missing.json"});
-  expect_error([&] { load_catalog(test::scratch_dir("catalog_empty_dir")); }, SRP_E_NOT_FOUND, {"neither models_info.json"});
+  expect_error([&] { load_catalog(dir + "/missing.json"); }, SRP_E_NOT_FOUND, "missing.json");
+  expect_error([&] { load_catalog(test::scratch_dir("catalog_empty_dir")); }, SRP_E_NOT_FOUND, "neither models_info.json");
 }
 
 TEST(Catalog, LodsAreDeterministicFinestFirst) {
@@ -214,13 +214,13 @@ TEST(Catalog, BopFolderErrors) {
   write_text(dir + "/models_info.json", R"({"4": {}, "7": {}})");
   expect_error([&] { load_catalog(dir); }, SRP_E_NOT_FOUND, {"models_info.json", "[\"7\"]", "obj_000007.ply"});
   write_text(dir + "/models_info.json", R"({"abc": {}})");
-  expect_error([&] { load_catalog(dir); }, SRP_E_FORMAT, {"models_info.json: key 'abc'"});
+  expect_error([&] { load_catalog(dir); }, SRP_E_FORMAT, "models_info.json: key 'abc'");
   write_text(dir + "/models_info.json", R"({"4": {"symmetries_discrete": [[1, 0]]}})");
-  expect_error([&] { load_catalog(dir); }, SRP_E_FORMAT, {"[\"4\"].symmetries_discrete[0]: expected an array of 16"});
+  expect_error([&] { load_catalog(dir); }, SRP_E_FORMAT, "[\"4\"].symmetries_discrete[0]: expected an array of 16");
   write_text(dir + "/models_info.json", R"({"4": {"symmetries_continuous": [{"axis": [0, 0, 1], "offset": [5, 0, 0]}]}})");
-  expect_error([&] { load_catalog(dir); }, SRP_E_FORMAT, {"symmetries_continuous[0].offset: must be 0"});
+  expect_error([&] { load_catalog(dir); }, SRP_E_FORMAT, "symmetries_continuous[0].offset: must be 0");
   write_text(dir + "/models_info.json", R"({"4": )");
-  expect_error([&] { load_catalog(dir); }, SRP_E_FORMAT, {"models_info.json: malformed JSON at byte"});
+  expect_error([&] { load_catalog(dir); }, SRP_E_FORMAT, "models_info.json: malformed JSON at byte");
 }
 
 TEST(Catalog, LoadsLmoModels) {

@@ -111,7 +111,7 @@ TEST(Execute, EndToEndTrayTaskPerceivesTheGoalAndReportsConsistently) {
   // verdict agrees with the relations reported.
   const motion::RobotModel robot = motion::load_robot(std::string(SRP_SOURCE_DIR) + "/data/robots/fetch_like.robot.json");
   const Catalog catalog = make_tableware();
-  const std::vector<execute::TrayTask> tasks = execute::builtin_tray_tasks(catalog, 1);
+  const std::vector<execute::TrayTask> tasks = execute::builtin_tray_tasks(catalog, robot, 1);
   ASSERT_EQ(tasks.size(), 10u);
   const execute::TrayTaskResult r = execute::run_tray_task(robot, catalog, tasks[1], {});
   for (const char* rel : {"bowl on plate", "plate in tray", "mug in tray", "tray on table"})
@@ -120,5 +120,7 @@ TEST(Execute, EndToEndTrayTaskPerceivesTheGoalAndReportsConsistently) {
   EXPECT_EQ(r.success, r.missing.empty());
   for (const auto& m : r.missing)
     EXPECT_EQ(std::find(r.final_relations.begin(), r.final_relations.end(), m), r.final_relations.end());
-  if (r.success) EXPECT_TRUE(r.message.empty()) << r.message;
+  for (const auto& g : r.goal_relations)  // what is not missing is in the final graph
+    if (std::find(r.missing.begin(), r.missing.end(), g) == r.missing.end())
+      EXPECT_NE(std::find(r.final_relations.begin(), r.final_relations.end(), g), r.final_relations.end()) << g;
 }

@@ -82,13 +82,13 @@ TEST(ImageIo, DepthScaleIsMillimetresPerUnit) {
   EXPECT_NEAR(back.at(1, 0), 6.0, 1e-6);
   // The same file read at 1 mm per unit is ten times further.
   EXPECT_NEAR(read_depth_png(dir + "/d.png", 1.0).at(0, 0), 12.346, 1e-5);
-  expect_error([&] { read_depth_png(dir + "/d.png", 0.0); }, SRP_E_INVALID_ARG, {"depth_scale_mm"});
+  expect_error([&] { read_depth_png(dir + "/d.png", 0.0); }, SRP_E_INVALID_ARG, "depth_scale_mm");
 }
 
 TEST(ImageIo, Errors) {
   const std::string dir = test::scratch_dir("image_io_errors");
-  expect_error([&] { read_depth_png(dir + "/missing_depth.png"); }, SRP_E_NOT_FOUND, {"missing_depth.png"});
-  expect_error([&] { read_rgb_png(dir + "/missing_rgb.png"); }, SRP_E_NOT_FOUND, {"missing_rgb.png"});
+  expect_error([&] { read_depth_png(dir + "/missing_depth.png"); }, SRP_E_NOT_FOUND, "missing_depth.png");
+  expect_error([&] { read_rgb_png(dir + "/missing_rgb.png"); }, SRP_E_NOT_FOUND, "missing_rgb.png");
 
   // A colour PNG is not a depth image: the message says what was found.
   write_rgb_png(RgbImage(3, 3, {1, 2, 3}), dir + "/colour.png");
@@ -101,10 +101,10 @@ TEST(ImageIo, Errors) {
     std::ofstream f(dir + "/garbage.png");
     f << "this is not a png";
   }
-  expect_error([&] { read_depth_png(dir + "/garbage.png"); }, SRP_E_FORMAT, {"garbage.png"});
-  expect_error([&] { write_rgb_png(RgbImage(2, 2), dir + "/no/such/dir/x.png"); }, SRP_E_IO, {"x.png"});
-  expect_error([&] { write_depth_png(DepthImage(2, 2), dir + "/noext"); }, SRP_E_IO, {"noext"});
-  expect_error([&] { write_depth_png(DepthImage(), dir + "/empty.png"); }, SRP_E_INVALID_ARG, {"depth image"});
+  expect_error([&] { read_depth_png(dir + "/garbage.png"); }, SRP_E_FORMAT, "garbage.png");
+  expect_error([&] { write_rgb_png(RgbImage(2, 2), dir + "/no/such/dir/x.png"); }, SRP_E_IO, "x.png");
+  expect_error([&] { write_depth_png(DepthImage(2, 2), dir + "/noext"); }, SRP_E_IO, "noext");
+  expect_error([&] { write_depth_png(DepthImage(), dir + "/empty.png"); }, SRP_E_INVALID_ARG, "depth image");
 }
 
 TEST(ImageIo, LabelColoursAreDistinctAndDeterministic) {
@@ -169,8 +169,8 @@ TEST(ImageIo, ColorizeAndOverlay) {
   EXPECT_EQ(make_overlay(depth, labels, &bg).pixels, ob.pixels);
   // Labels may be empty (depth only).
   EXPECT_EQ(make_overlay(depth, LabelImage(), nullptr).at(1, 1), far);
-  expect_error([&] { make_overlay(depth, LabelImage(3, 3, 0), nullptr); }, SRP_E_INVALID_ARG, {"labels"});
-  expect_error([&] { RgbImage small(2, 2); make_overlay(depth, labels, &small); }, SRP_E_INVALID_ARG, {"background"});
+  expect_error([&] { make_overlay(depth, LabelImage(3, 3, 0), nullptr); }, SRP_E_INVALID_ARG, "labels");
+  expect_error([&] { RgbImage small(2, 2); make_overlay(depth, labels, &small); }, SRP_E_INVALID_ARG, "background");
 }
 
 TEST(ImageIo, YcbvFramesLoad) {

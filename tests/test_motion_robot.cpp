@@ -4,6 +4,8 @@
 #include "model/tableware.hpp"
 #include "motion/collision_world.hpp"
 #include "motion/kinematics.hpp"
+#include "motion/workspace.hpp"
+#include "sim/scatter.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -156,8 +158,51 @@ TEST(RobotModel, BadRobotsFailWithTheirReason) {
                      })); }, SRP_E_FORMAT, {"home[0]", "outside the limits"});
   test::expect_error([&] { load_robot(variant("key", same, [](std::string s) {
                        return std::regex_replace(s, std::regex("\"urdf\":"), "\"urdf_file\": 1, \"urdf\":");
-                     })); }, SRP_E_FORMAT, {"unknown field 'urdf_file'"});
+                     })); }, SRP_E_FORMAT, "unknown field 'urdf_file'");
   test::expect_error([&] { load_robot("/nonexistent/robot.json"); }, SRP_E_IO, "/nonexistent/robot.json");
+}
+
+TEST(Workspace, TableReachIsTheAreaInFrontOfTheArmAndScatterStaysInIt) {
+  const RobotModel& robot = fetch();
+  const Eigen::AlignedBox2d region(Eigen::Vector2d(-0.5, -0.38), Eigen::Vector2d(0.5, 0.22));
+  const TableReach reach(robot, robot.table_from_base, region);
+  // The robot stands at table (0, -0.65) facing +y: 0.5 m ahead and a little aside is comfortable,
+  // the far corners (1.0 m and more away) are not, nor is anything outside the region.
+  EXPECT_TRUE(reach.reachable({0.15, -0.15}));
+  EXPECT_FALSE(reach.reachable({0.5, 0.22}));
+  EXPECT_FALSE(reach.reachable({-0.48, 0.2}));
+  EXPECT_FALSE(reach.reachable({0.0, 0.4}));
+  EXPECT_GT(reach.fraction(), 0.2);
+  EXPECT_LT(reach.fraction(), 0.8);
+  // What the grid calls reachable is: a top-down pose 6 cm above the table has collision-free IK.
+  CollisionWorld world(robot);
+  world.set_base_pose(robot.table_from_base);
+  world.set_table(1.2, 0.8);
+  Pose tcp = Pose::Identity();
+  tcp.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;  // z (approach) down
+  tcp.translation() = Eigen::Vector3d(0.15, -0.15, 0.06);
+  const auto q = solve_ik(robot, robot.table_from_base.inverse() * tcp, robot.home, {},
+                          [&](const Eigen::VectorXd& c) { return !world.in_collision(c, robot.max_opening); });
+  ASSERT_TRUE(q.has_value());
+  EXPECT_LT(std::abs((robot.table_from_base * tcp_pose(robot, *q)).translation().x() - 0.15), 2e-3);
+
+  // scatter_upright puts every centre where `allowed` says, and keeps clear of the tray's box
+  // footprint (not its bounding circle).
+  const Catalog catalog = make_tableware();
+  sim::PlacedObject tray;
+  tray.object_id = 1;
+  tray.table_from_object.translation() = Eigen::Vector3d(0, 0.05, 0);
+  sim::Rng rng(3);
+  const auto placed = sim::scatter_upright(catalog, {3, 4, 5, 6}, region, rng, 0.02, {tray},
+                                           [&](const Eigen::Vector2d& xy, double) { return reach.reachable(xy); });
+  ASSERT_EQ(placed.size(), 4u);
+  for (const auto& p : placed) {
+    const ObjectModel& m = *catalog.find(p.object_id);
+    const Eigen::Vector2d c = (p.table_from_object * m.bbox.center()).head<2>();
+    EXPECT_TRUE(reach.reachable(c)) << m.name;
+    const Eigen::Vector2d outside = (c - Eigen::Vector2d(0, 0.05)).cwiseAbs() - Eigen::Vector2d(0.2, 0.15);
+    EXPECT_GT(outside.cwiseMax(0.0).norm(), 0.02) << m.name;  // clear of the 0.40 x 0.30 tray
+  }
 }
 
 TEST(CollisionWorld, HandBuiltCases) {

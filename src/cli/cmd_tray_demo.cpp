@@ -41,7 +41,7 @@ int cmd_tray_demo(int argc, char** argv) {
   std::filesystem::create_directories(out);
   const motion::RobotModel robot = motion::load_robot(args.get("robot", SRP_ROBOT_CONFIG));
   const Catalog catalog = make_tableware();
-  std::vector<execute::TrayTask> tasks = execute::builtin_tray_tasks(catalog, uint64_t(args.get_int("seed", 1)));
+  std::vector<execute::TrayTask> tasks = execute::builtin_tray_tasks(catalog, robot, uint64_t(args.get_int("seed", 1)));
   const int limit = args.get_int("tasks", int(tasks.size()));
   if (limit < int(tasks.size())) tasks.resize(size_t(std::max(0, limit)));
   nlohmann::json report = nlohmann::json::array();

@@ -1,5 +1,7 @@
 #include "execute/tray_tasks.hpp"
 
+#include "motion/workspace.hpp"
+
 #include "core/error.hpp"
 #include "scene/rearrange.hpp"
 #include "sim/scatter.hpp"
@@ -36,7 +38,36 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-std::vector<TrayTask> builtin_tray_tasks(const Catalog& catalog, uint64_t seed) {
+Eigen::AlignedBox2d start_region() { return Eigen::AlignedBox2d(Eigen::Vector2d(-0.5, -0.38), Eigen::Vector2d(0.5, 0.22)); }
+
+bool in_view(const Camera& camera, const Pose& camera_from_table, const Eigen::Vector2d& xy, double radius, double height,
+             double margin_px) {
+  for (double z : {0.0, height})
+    for (const Eigen::Vector2d& d : {Eigen::Vector2d(radius, 0), Eigen::Vector2d(-radius, 0), Eigen::Vector2d(0, radius),
+                                     Eigen::Vector2d(0, -radius)}) {
+      const Eigen::Vector3d p = camera_from_table * Eigen::Vector3d(xy.x() + d.x(), xy.y() + d.y(), z);
+      if (p.z() <= 0.05) return false;
+      const double u = camera.fx * p.x() / p.z() + camera.cx, v = camera.fy * p.y() / p.z() + camera.cy;
+      if (u < margin_px || v < margin_px || u > camera.width - margin_px || v > camera.height - margin_px) return false;
+    }
+  return true;
+}
+
+std::vector<TrayTask> builtin_tray_tasks(const Catalog& catalog, const motion::RobotModel& robot, uint64_t seed) {
+  // A start puts each object where the arm reaches its centre from above and the head camera sees
+  // its middle (half its footprint radius, up to 12 cm high): the table area that is both is about
+  // 0.7 m x 0.3 m in front of the robot, and the tray takes much of it.
+  const motion::TableReach reach(robot, robot.table_from_base, start_region());
+  const Camera camera = SimOptions{}.camera;
+  const Pose camera_from_table = head_camera_from_table(robot, robot.table_from_base);
+  const auto allowed = [&](const Eigen::Vector2d& xy, double radius) {
+    if (!in_view(camera, camera_from_table, xy, 0.5 * radius, 0.12, 4)) return false;
+    if (reach.reachable(xy)) return true;
+    // Wide objects are grasped at their rims: some point 0.8 of the way out must be reachable.
+    for (const Eigen::Vector2d& d : {Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d(0, -1)})
+      if (radius > 0.06 && reach.reachable(xy + 0.8 * radius * d)) return true;
+    return false;
+  };
   const double floor = 0.005, well = 0.005, pi = 3.14159265358979;
   // The tray stands at (0, 0.05); heights: its floor is 5 mm thick, the plate's well 5 mm deep.
   const std::vector<std::pair<std::string, std::vector<sim::PlacedObject>>> goals = {
@@ -62,8 +93,7 @@ std::vector<TrayTask> builtin_tray_tasks(const Catalog& catalog, uint64_t seed) 
         if (o.object_id != kTray) ids.push_back(o.object_id);
       sim::Rng rng(sim::Rng::derive(seed, uint64_t(g * 2 + size_t(s))));
       const std::vector<sim::PlacedObject> tray{t.goal.front()};
-      const auto scattered = sim::scatter_upright(catalog, ids, Eigen::AlignedBox2d(Eigen::Vector2d(-0.5, -0.38), Eigen::Vector2d(0.5, 0.22)),
-                                                  rng, 0.02, tray);
+      const auto scattered = sim::scatter_upright(catalog, ids, start_region(), rng, 0.02, tray, allowed);
       t.start = tray;
       t.start.insert(t.start.end(), scattered.begin(), scattered.end());
       tasks.push_back(std::move(t));

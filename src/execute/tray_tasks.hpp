@@ -11,6 +11,7 @@
 
 #include "execute/closed_loop.hpp"
 #include "execute/sim_robot.hpp"
+#include "motion/robot_model.hpp"
 #include "sim/scene_gen.hpp"
 
 #include <string>
@@ -24,8 +25,18 @@ struct TrayTask {
   std::vector<sim::PlacedObject> start;  // the same objects, the tray where the goal has it
 };
 
-// 5 goals x 2 starts (seeded scatter of the non-tray objects around the tray).
-std::vector<TrayTask> builtin_tray_tasks(const Catalog& catalog, uint64_t seed = 1);
+// 5 goals x 2 starts: the non-tray objects scattered (seeded) around the tray, where the robot,
+// standing where its config says, reaches their centres from above (motion/workspace.hpp) and its
+// head camera (at home) sees their middles (in_view).
+std::vector<TrayTask> builtin_tray_tasks(const Catalog& catalog, const motion::RobotModel& robot, uint64_t seed = 1);
+
+// True when the points `radius` around (x, y) at the table top and `height` above it all project
+// into the image, `margin_px` inside its border.
+bool in_view(const Camera& camera, const Pose& camera_from_table, const Eigen::Vector2d& xy, double radius, double height,
+             double margin_px);
+
+// The scatter region of the cluttered starts (table frame): the table's front part, the robot's side.
+Eigen::AlignedBox2d start_region();
 
 struct TrayTaskOptions {
   EstimateOptions estimate;  // perception of goal, start and end scenes
@@ -46,7 +57,9 @@ struct TrayTaskResult {
   std::vector<std::string> goal_relations, start_relations, final_relations;  // estimated graphs
   std::vector<std::string> missing;  // goal relations missing from the estimated final graph
   int steps = 0, replans = 0;
-  std::string message;
+  std::string message;           // why the execution stopped, else "": it can stop on a deviation
+                                 // (no replans left) that the final estimate no longer shows, and the
+                                 // task still succeeds by its relations
   double perception_s = 0, planning_s = 0, execution_s = 0;
   Observation goal_view, start_view, final_view;  // for pictures
 };

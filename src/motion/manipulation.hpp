@@ -35,7 +35,7 @@ struct ManipulationOptions {
   double padding = 0.005;           // robot collision shapes grown by this (m)
   double table_size_x = 1.2, table_size_y = 0.8;  // the table slab, centred on the table origin
   std::optional<Pose> table_from_base;            // default: the robot config's
-  int place_candidates = 60;
+  int place_candidates = 120;
   double velocity_scale = 1.0;      // fraction of the URDF velocity limits
   bool return_home = true;          // a last transit back to the home configuration
   std::optional<Eigen::VectorXd> start;  // the arm's configuration at the start; default home

@@ -82,23 +82,30 @@ std::vector<Pose> place_candidates(CollisionWorld& world, int object, const Plac
       for (double yaw : {0.0, kPi / 2, -kPi / 2, kPi, kPi / 4, -kPi / 4, 3 * kPi / 4, -3 * kPi / 4})
         out.push_back(turned(*preferred, yaw, n[0], n[1]));
   }
-  const double yaws[4] = {0.0, kPi / 2, -kPi / 2, kPi};
+  // Positions ring by ring, about 2.5 cm apart along each ring (at least 8 per ring). Every
+  // position is tried with one yaw (cycling through the four) before any is tried with the others,
+  // so that the budget covers the whole region rather than four yaws of its middle.
+  std::vector<Eigen::Vector2d> positions;
   for (double r : radii) {
-    const int directions = r < 1e-9 ? 1 : 8;
-    for (int d = 0; d < directions && int(out.size()) < max_candidates + (preferred ? 40 : 0); ++d) {
-      const double a = 2 * kPi * d / directions;
-      const Eigen::Vector2d xy = centre + r * Eigen::Vector2d(std::cos(a), std::sin(a));
-      for (double yaw : yaws) {
-        if (int(out.size()) >= max_candidates + (preferred ? 40 : 0)) break;
-        Pose p = Pose::Identity();
-        p.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * current.linear();
-        // xy is where the object's box centre goes.
-        const Eigen::Vector3d offset = p.linear() * model.bbox.center();
-        p.translation() = Eigen::Vector3d(xy.x() - offset.x(), xy.y() - offset.y(), current.translation().z());
-        out.push_back(p);
-      }
+    const int directions = r < 1e-9 ? 1 : std::max(8, int(std::ceil(2 * kPi * r / 0.025)));
+    for (int d = 0; d < directions; ++d) {
+      const double a = 2 * kPi * (d + 0.5 * (positions.size() % 2)) / directions;
+      positions.push_back(centre + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
     }
   }
+  const double yaws[4] = {0.0, kPi / 2, -kPi / 2, kPi};
+  const size_t limit = size_t(max_candidates) + (preferred ? 40 : 0);
+  for (int pass = 0; pass < 4 && out.size() < limit; ++pass)
+    for (size_t i = 0; i < positions.size() && out.size() < limit; ++i) {
+      const double yaw = yaws[(i + size_t(pass)) % 4];
+      Pose p = Pose::Identity();
+      p.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * current.linear();
+      // positions[i] is where the object's box centre goes.
+      const Eigen::Vector3d offset = p.linear() * model.bbox.center();
+      p.translation() = Eigen::Vector3d(positions[i].x() - offset.x(), positions[i].y() - offset.y(),
+                                        current.translation().z());
+      out.push_back(p);
+    }
   return out;
 }
 

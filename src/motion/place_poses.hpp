@@ -2,9 +2,10 @@
 // table, on a supporter's top or inside a container, optionally inside a near-parent's proximity
 // region. Preference order (documented): (1) the pose the goal scene shows relative to the target
 // (the user's demonstration), also turned by multiples of 45 degrees and nudged by 2 cm (40
-// candidates on top of max_candidates), (2) positions from the centre of the target region outwards (rings at
-// 0, 1/4, 1/2, 3/4 and all of its radius, eight directions each), each with the object's current
-// yaw first and then turned by 90, -90 and 180 degrees. The object keeps the tilt it has now
+// candidates on top of max_candidates), (2) positions from the centre of the target region outwards
+// (rings at 0, 1/4, 1/2, 3/4 and all of its radius, about 2.5 cm apart along each), every position
+// first with one of four yaws (0, 90, -90, 180 degrees from the object's current yaw, in turn), then
+// with the others. The object keeps the tilt it has now
 // (resting on the same face). Heights come from dropping the object onto its support (bisection
 // against the supporter's mesh with FCL); callers then check collisions, the relation (scene graph)
 // and reachability, and the first feasible candidate wins.
