@@ -18,11 +18,17 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILE
 cmake --build "$build" -j"$(nproc)" --target test_concurrency
 
 # Mesa's llvmpipe (OSMesa) runs its own, uninstrumented threads; races inside it are not ours.
+# libgcc_s: llvmpipe JIT-compiles shaders during an OSMesa render and LLVM registers their unwind
+# tables with libgcc's __register_frame_info_bases, which locks its frame mutex through TSan's
+# interceptor but releases it where TSan does not see it: TSan then reports a "double lock" of that
+# mutex and a lock-order inversion with the catalog's OSMesa mutex (both first seen on the second
+# OSMesa render). Ignoring the lock calls made from libgcc_s removes exactly those two reports.
 supp="$build/tsan.supp"
 cat >"$supp" <<'SUPP'
 called_from_lib:libgallium
 called_from_lib:libOSMesa
 called_from_lib:libLLVM
+called_from_lib:libgcc_s.so.1
 SUPP
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp"
 cd "$build"

@@ -12,5 +12,7 @@ int cmd_eval(int argc, char** argv);
 int cmd_graph(int argc, char** argv);
 int cmd_plan(int argc, char** argv);
 int cmd_tray_demo(int argc, char** argv);
+int cmd_estimate(int argc, char** argv);
+int cmd_bench(int argc, char** argv);
 
 }  // namespace srp::cli

@@ -23,7 +23,14 @@ const char* kUsage =
     "      [--det-jitter F] [--det-confusion P] [--det-false-positives K]\n"
     "                                        write a synthetic BOP benchmark set: household-3dof,\n"
     "                                        clutter-6dof or tray (physically settled, Kinect noise)\n"
-    "  eval DATASET RESULTS.csv [--json]    pose errors of a BOP results CSV: the (dt, dtheta) grid,\n"
+    "  estimate --catalog PATH|tableware --depth D.png --camera CAMERA.json --detections DET.json\n"
+    "           --count N [--rgb R.png] [--out SCENE.json] [--overlay OUT.png] [--mode 6dof|3dof]\n"
+    "           [--particles P] [--iterations I] [--seed S] [--threads T] [--budget SECONDS]\n"
+    "                                        DIGEST on one frame: poses printed, scene JSON, overlay\n"
+    "  bench DATASET [--out RESULTS.csv] [--detections FILE] [--scenes N] [--images K] [estimate opts]\n"
+    "                                        DIGEST over a BOP dataset; writes a BOP results CSV\n"
+    "  eval DATASET RESULTS.csv [--json] [--scenes N] [--images K]\n"
+    "                                        pose errors of a BOP results CSV: the (dt, dtheta) grid,\n"
     "                                        BOP AR (VSD, MSSD, MSPD) and run time\n"
     "  graph SCENE.json [--catalog PATH|tableware] [--dot OUT.dot] [--json OUT.json] [--svg OUT.svg]\n"
     "        [--no-near] [--near-factor F]   the scene graph: relations printed, JSON, DOT, SVG\n"
@@ -33,6 +40,9 @@ const char* kUsage =
     "       [--near PARENT_ID:CHILD_ID,...] [--no-near] [--near-factor F]\n"
     "                                        the pick/place plan that makes B's relations true, each\n"
     "                                        step with the relation it establishes; DIR gets the PDDL\n"
+    "  tray-demo [--out DIR] [--tasks N] [--robot CONFIG.json] [--seed S]\n"
+    "                                        the end-to-end demo: 5 tray goals x 2 starts perceived,\n"
+    "                                        planned and executed on the simulated robot\n"
     "  version                               print the library version\n";
 
 }  // namespace
@@ -57,6 +67,8 @@ int main(int argc, char** argv) {
     if (!std::strcmp(cmd, "graph")) return srp::cli::cmd_graph(argc, argv);
     if (!std::strcmp(cmd, "plan")) return srp::cli::cmd_plan(argc, argv);
     if (!std::strcmp(cmd, "tray-demo")) return srp::cli::cmd_tray_demo(argc, argv);
+    if (!std::strcmp(cmd, "estimate")) return srp::cli::cmd_estimate(argc, argv);
+    if (!std::strcmp(cmd, "bench")) return srp::cli::cmd_bench(argc, argv);
     std::fprintf(stderr, "srp: unknown command '%s'\n\n%s", cmd, kUsage);
     return 2;
   } catch (const srp::Error& e) {

@@ -94,12 +94,15 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
   }
   std::sort(scene_ids.begin(), scene_ids.end());
   if (scene_ids.empty()) fail(SRP_E_NOT_FOUND, "dataset '" + split.string() + "' has no scene folders");
+  if (int(scene_ids.size()) > options.max_scenes) scene_ids.resize(size_t(std::max(0, options.max_scenes)));
   for (int s : scene_ids) {
     const fs::path dir = split / six(s);
     const auto cams = read_scene_camera((dir / "scene_camera.json").string());
     const auto gts = read_scene_gt((dir / "scene_gt.json").string());
     const auto infos = read_scene_gt_info((dir / "scene_gt_info.json").string());
+    int taken = 0;
     for (const auto& [im, gt] : gts) {
+      if (taken++ >= options.max_images) break;
       const auto c = cams.find(im);
       const auto i = infos.find(im);
       if (c == cams.end()) fail(SRP_E_FORMAT, (dir / "scene_camera.json").string() + ": no entry for image " + std::to_string(im));
@@ -210,7 +213,7 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
       }
     }
     for (auto& e : inst)
-      if (e.visib_fract >= options.min_visib_fract) report.instances.push_back(std::move(e));
+      if (counts_as_visible(img.info[size_t(e.gt_index)], options.min_visib_fract)) report.instances.push_back(std::move(e));
   }
 
   // ---- recalls ----------------------------------------------------------------------------------

@@ -1,5 +1,6 @@
 // Scores a BOP results CSV against a BOP dataset (srp gen's output or any BOP dataset with depth):
-//  - targets: every GT instance with visib_fract >= min_visib_fract;
+//  - targets: every GT instance with visib_fract >= min_visib_fract (io/bop.hpp counts_as_visible:
+//    at least 100 visible pixels where the dataset gives no visib_fract);
 //  - matching: per image and object id, estimates in decreasing score order (at most as many as
 //    there are GT instances of that id) each take the unmatched GT instance with the smallest
 //    MSSD; unmatched targets count as failures for every threshold. (The BOP toolkit re-matches
@@ -22,6 +23,9 @@ namespace srp::eval {
 
 struct EvalOptions {
   double min_visib_fract = 0.1;
+  // Score only the first max_scenes scene folders (by id) and their first max_images images (by
+  // id): the subset `srp bench --scenes N --images K` estimated. Rows outside it are errors.
+  int max_scenes = 1 << 30, max_images = 1 << 30;
   double vsd_delta = 0.015;  // metres
   int render_threads = 0;    // 0 = all cores
 };

@@ -299,9 +299,11 @@ std::map<int, std::vector<BopGtInfo>> read_scene_gt_info(const std::string& path
       if (const json* v = find(o, "px_count_visib")) info.px_count_visib = integer(*v, ctx + ": px_count_visib");
       if (const json* v = find(o, "visib_fract")) {
         info.visib_fract = number(*v, ctx + ": visib_fract");
+        info.visib_fract_known = true;
       } else if (info.px_count_all > 0) {
         // BOP's definition, when the counts it derives from are there.
         info.visib_fract = double(info.px_count_visib) / double(info.px_count_all);
+        info.visib_fract_known = true;
       }
       list.push_back(info);
     }
@@ -488,6 +490,10 @@ void write_results_csv(const std::vector<BopResult>& results, const std::string&
     out += '\n';
   }
   write_text(path, out);
+}
+
+bool counts_as_visible(const BopGtInfo& info, double min_visib_fract) {
+  return info.visib_fract_known ? info.visib_fract >= min_visib_fract : info.px_count_visib >= 100;
 }
 
 }  // namespace srp

@@ -30,7 +30,12 @@ struct BopGtInfo {
   std::array<int, 4> bbox_visib{-1, -1, -1, -1};
   int px_count_all = 0, px_count_valid = 0, px_count_visib = 0;
   double visib_fract = 0;
+  bool visib_fract_known = false;  // given, or derived from px_count_all (YCB-V dev has neither)
 };
+
+// Whether a GT instance is a target: visib_fract >= min_visib_fract, or, where the file gives no
+// visib_fract (nor px_count_all to derive it), at least 100 visible pixels.
+bool counts_as_visible(const BopGtInfo& info, double min_visib_fract);
 
 // Keyed by image id. Each throws srp::Error naming the file and key on malformed input.
 std::map<int, BopCamera> read_scene_camera(const std::string& path);

@@ -27,3 +27,5 @@ if(TARGET estimate_from_depth)
              COMMAND ${run} estimate ${bin} ${CMAKE_SOURCE_DIR}/data ${work}/estimate_vg --valgrind ${VALGRIND} --quick)
   endif()
 endif()
+# The srp tool's perception commands on a generated set: estimate, bench, eval.
+add_test(NAME cli_estimate_bench_eval COMMAND ${run} cli ${bin} ${CMAKE_SOURCE_DIR}/data ${work}/cli)

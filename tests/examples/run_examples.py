@@ -1,16 +1,19 @@
 #!/usr/bin/env python3
-"""Runs the C examples (examples/*.c) the way a user would and checks what they print; ctest calls
-it once per example (tests/examples/CMakeLists.txt).
+"""Runs the C examples (examples/*.c) and the srp tool's perception commands the way a user would
+and checks what they print and write; ctest calls it once per case (tests/examples/CMakeLists.txt).
 
-  run_examples.py plan     BIN_DIR DATA_DIR SCRATCH [--valgrind VALGRIND]
-  run_examples.py tray     BIN_DIR DATA_DIR SCRATCH
-  run_examples.py estimate BIN_DIR DATA_DIR SCRATCH [--valgrind VALGRIND] [--quick]
+  run_examples.py plan      BIN_DIR DATA_DIR SCRATCH [--valgrind VALGRIND]
+  run_examples.py tray      BIN_DIR DATA_DIR SCRATCH
+  run_examples.py estimate  BIN_DIR DATA_DIR SCRATCH [--valgrind VALGRIND] [--quick]
+  run_examples.py cli       BIN_DIR DATA_DIR SCRATCH
 
 plan: the tray scenes' plan, every action printed, and a clear error for a missing file.
 tray: the simulated tray-setting loop reaches its goal through the example's C controller.
 estimate: a synthetic household frame written by `srp gen` (BIN_DIR/srp), its detections as the
 example's text file; every estimated object lies within 3 cm of its ground truth (--quick: fewer
 particles, for valgrind, and only the count and the saved scene are checked).
+cli: `srp estimate` on the same kind of frame (poses within 3 cm, the scene JSON and the overlay
+written, a missing flag named), then `srp bench` over a 2-image set and `srp eval` of its CSV.
 --valgrind runs the example under valgrind: a definite leak or an invalid access fails.
 """
 import json
@@ -22,13 +25,14 @@ import subprocess
 import sys
 
 
-def run(cmd, valgrind=None, expect_rc=0):
+def run(cmd, valgrind=None, expect_rc=0, echo=True):
     if valgrind:
         cmd = [valgrind, "--quiet", "--error-exitcode=99", "--leak-check=full", "--show-leak-kinds=definite",
                "--errors-for-leak-kinds=definite", "--track-origins=no"] + cmd
     print("$ " + " ".join(cmd), flush=True)
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    sys.stdout.write(p.stdout)
+    if echo:
+        sys.stdout.write(p.stdout)
     sys.stdout.write(p.stderr)
     if p.returncode != expect_rc:
         sys.exit(f"FAIL: exit status {p.returncode}, expected {expect_rc}")
@@ -65,14 +69,34 @@ def tray(bin_dir, data, scratch):
     check("seen: " in out, "re-perception reported what it saw")
 
 
-def estimate(bin_dir, data, scratch, valgrind, quick):
+def household_frame(bin_dir, scratch, images=1):
+    """A `srp gen household-3dof` set of one scene; returns (set dir, scene dir, camera, detections,
+    truth) of image 0, in the dataset's own JSON (millimetres)."""
     gen = os.path.join(scratch, "household")
     shutil.rmtree(gen, ignore_errors=True)
-    run([os.path.join(bin_dir, "srp"), "gen", "household-3dof", gen, "--scenes", "1", "--images", "1", "--seed", "5"])
+    run([os.path.join(bin_dir, "srp"), "gen", "household-3dof", gen, "--scenes", "1", "--images", str(images),
+         "--seed", "5"])
     scene = os.path.join(gen, "test", "000000")
     cam = json.load(open(os.path.join(scene, "scene_camera.json")))["0"]
     dets = json.load(open(os.path.join(scene, "detections_gt.json")))["0"]
     truth = json.load(open(os.path.join(scene, "scene_gt.json")))["0"]
+    return gen, scene, cam, dets, truth
+
+
+def check_translations(estimates, truth):
+    """estimates: (object id, [x, y, z] metres); every one within 3 cm of a same-id GT instance."""
+    check(len(estimates) == len(truth), f"{len(truth)} objects estimated")
+    worst = 0.0
+    for oid, t in estimates:
+        errs = [math.dist(t, [v / 1000 for v in g["cam_t_m2c"]]) for g in truth if g["obj_id"] == oid]
+        check(errs, f"object {oid} is in the ground truth")
+        worst = max(worst, min(errs))
+        print(f"object {oid}: {1000 * min(errs):.1f} mm from its ground truth")
+    check(worst < 0.03, f"every object within 3 cm (worst {1000 * worst:.1f} mm)")
+
+
+def estimate(bin_dir, data, scratch, valgrind, quick):
+    gen, scene, cam, dets, truth = household_frame(bin_dir, scratch)
     det_file = os.path.join(scratch, "detections.txt")
     with open(det_file, "w") as f:
         f.write("# OBJECT_ID X Y WIDTH HEIGHT SCORE\n")
@@ -89,16 +113,49 @@ def estimate(bin_dir, data, scratch, valgrind, quick):
     rows = [l.split() for l in out.splitlines() if l and not l.startswith("#")]
     check(len(rows) == len(truth), f"{len(truth)} objects printed")
     check(len(json.load(open(saved))["objects"]) == len(truth), "the saved scene holds every object")
-    if quick:
-        return
-    worst = 0.0
-    for r in rows:
-        oid, t = int(r[0]), [float(v) for v in r[1:4]]
-        errs = [math.dist(t, [v / 1000 for v in g["cam_t_m2c"]]) for g in truth if g["obj_id"] == oid]
-        check(errs, f"object {oid} is in the ground truth")
-        worst = max(worst, min(errs))
-        print(f"object {oid}: {1000 * min(errs):.1f} mm from its ground truth")
-    check(worst < 0.03, f"every object within 3 cm (worst {1000 * worst:.1f} mm)")
+    if not quick:
+        check_translations([(int(r[0]), [float(v) for v in r[1:4]]) for r in rows], truth)
+
+
+def cli(bin_dir, data, scratch):
+    srp = os.path.join(bin_dir, "srp")
+    gen, scene, cam, dets, truth = household_frame(bin_dir, scratch, images=2)
+    det_json = os.path.join(scratch, "detections.json")
+    json.dump({"detections": [{"bbox": d["bbox"], "label": d["obj_id"], "score": d["score"]} for d in dets]},
+              open(det_json, "w"))
+    saved, overlay = os.path.join(scratch, "scene.json"), os.path.join(scratch, "overlay.png")
+    args = ["estimate", "--catalog", os.path.join(gen, "models"), "--depth", os.path.join(scene, "depth", "000000.png"),
+            "--camera", os.path.join(gen, "camera.json"), "--detections", det_json, "--mode", "3dof",
+            "--out", saved, "--overlay", overlay]
+    out, _ = run([srp] + args + ["--count", str(len(truth))])
+    check(re.search(r"\d+ objects from \d+ candidates", out), "the summary line")
+    doc = json.load(open(saved))
+    objects = doc["objects"]
+    check(doc.get("frame", "camera") == "camera", "poses in the camera frame")
+    check_translations([(o["id"], o["pose"]["p"]) for o in objects], truth)
+    check(open(overlay, "rb").read(8) == b"\x89PNG\r\n\x1a\n", "the overlay is a PNG")
+    _, err = run([srp] + args, expect_rc=1)
+    check("--count is required" in err, "a missing --count is named")
+
+    csv = os.path.join(scratch, "results.csv")
+    out, _ = run([srp, "bench", gen, "--out", csv, "--particles", "150", "--iterations", "120"])
+    check(out.startswith("2 images (0 without a result)"), "both images estimated")
+    rows = open(csv).read().splitlines()
+    check(rows[0].startswith("scene_id,im_id,obj_id,score,R,t,time") and len(rows) == 1 + 2 * len(truth),
+          "a BOP results CSV with every object of both images")
+    out, _ = run([srp, "eval", gen, csv, "--json"], echo=False)
+    report = json.loads(out)
+    print("eval:", json.dumps({k: v for k, v in report.items() if not isinstance(v, (list, dict))}))
+    check(report["matched"] == report["targets"] == 2 * len(truth), "every instance matched")
+    check(report["ar"] > 0.5, f"BOP AR above 0.5 (got {report['ar']:.3f})")
+    # A subset: bench and eval agree on the first image of each scene.
+    one = os.path.join(scratch, "results_one.csv")
+    out, _ = run([srp, "bench", gen, "--out", one, "--images", "1", "--particles", "60", "--iterations", "40"])
+    check("srp eval %s %s --images 1" % (gen, one) in out, "bench says how to score its subset")
+    sub = json.loads(run([srp, "eval", gen, one, "--json", "--images", "1"], echo=False)[0])
+    check(sub["images"] == 1 and sub["targets"] == len(truth), "the subset's targets only")
+    _, err = run([srp, "eval", gen, csv, "--images", "1"], expect_rc=1)
+    check("im_id: 1 is not an image" in err, "rows outside the subset are named")
 
 
 def main():
@@ -118,6 +175,8 @@ def main():
         tray(bin_dir, data, scratch)
     elif what == "estimate":
         estimate(bin_dir, data, scratch, valgrind, quick)
+    elif what == "cli":
+        cli(bin_dir, data, scratch)
     else:
         sys.exit("unknown example " + what)
     print("PASS")

@@ -1,0 +1,63 @@
+#include "cli/estimate_args.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <unistd.h>
+
+namespace srp::cli {
+
+namespace {
+
+double get_double(const Args& args, const std::string& name, double fallback) {
+  if (!args.has(name)) return fallback;
+  char* end = nullptr;
+  const std::string v = args.get(name);
+  const double d = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0') fail(SRP_E_INVALID_ARG, "--" + name + " expects a number, got '" + v + "'");
+  return d;
+}
+
+bool stderr_is_terminal() { return ::isatty(2) == 1; }
+
+}  // namespace
+
+EstimateOptions estimate_options_from_args(const Args& args, PoseMode fallback_mode) {
+  EstimateOptions o;
+  o.mode = fallback_mode;
+  if (args.has("mode")) {
+    const std::string m = args.get("mode");
+    if (m == "6dof") o.mode = PoseMode::SixDof;
+    else if (m == "3dof" || m == "upright") o.mode = PoseMode::ThreeDof;
+    else fail(SRP_E_INVALID_ARG, "--mode must be 6dof or 3dof, got '" + m + "'");
+  }
+  o.particles = args.get_int("particles", o.particles);
+  o.iterations = args.get_int("iterations", o.iterations);
+  o.seed = uint64_t(args.get_int("seed", int(o.seed)));
+  o.threads = args.get_int("threads", o.threads);
+  o.time_budget_s = get_double(args, "budget", o.time_budget_s);
+  o.timeout_returns_best = o.time_budget_s > 0;
+  return o;
+}
+
+std::set<std::string> estimate_option_names() { return {"mode", "particles", "iterations", "seed", "threads", "budget"}; }
+
+std::function<bool(double)> terminal_progress(const std::string& label) {
+  if (!stderr_is_terminal()) return nullptr;
+  return [label, last = -1](double fraction) mutable {
+    const int percent = int(fraction * 100 + 0.5);
+    if (percent == last) return true;
+    last = percent;
+    char bar[31];
+    for (int i = 0; i < 30; ++i) bar[i] = i < percent * 30 / 100 ? '#' : '.';
+    bar[30] = '\0';
+    std::fprintf(stderr, "\r[%s] %3d %%  %s", bar, percent, label.c_str());
+    std::fflush(stderr);
+    return true;
+  };
+}
+
+void end_terminal_progress() {
+  if (stderr_is_terminal()) std::fprintf(stderr, "\r%60s\r", "");
+}
+
+}  // namespace srp::cli
