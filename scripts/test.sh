@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Every test: installs what is missing, builds, runs the whole ctest suite (unit tests, the C ABI
 # test, the header and exported-symbol checks), then builds it again with clang under AddressSanitizer
-# + UndefinedBehaviorSanitizer, runs it there, and runs each libFuzzer target for a fixed seed
-# and input count (FUZZ_SEED, FUZZ_RUNS).
+# + UndefinedBehaviorSanitizer, runs it there, runs each libFuzzer target for a fixed seed
+# and input count (FUZZ_SEED, FUZZ_RUNS), and runs the concurrency tests under ThreadSanitizer.
 # Exits non-zero on any failure. SANITIZE_BUILD_DIR overrides the sanitizer build folder.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -32,4 +32,7 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 echo "== fuzz (seed ${FUZZ_SEED:-1}, ${FUZZ_RUNS:-4000} inputs per target, at most ${FUZZ_SECONDS:-120} s)"
 FUZZ_SEED="${FUZZ_SEED:-1}" FUZZ_RUNS="${FUZZ_RUNS:-4000}" BUILD_DIR="$sanitize_build" \
   "$root/scripts/fuzz.sh" "${FUZZ_SECONDS:-120}"
+# The concurrency tests once more under ThreadSanitizer (its own build of the library, build-tsan).
+echo "== ThreadSanitizer (test_concurrency)"
+"$root/scripts/tsan.sh"
 echo "== all tests passed"

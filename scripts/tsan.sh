@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
-# ThreadSanitizer over the concurrency test (README "Hardening"). Not part of scripts/test.sh / CI:
-# TSan needs its own instrumented build of the whole library (about 8 minutes on CI's machine),
-# which would take CI past its time budget. Builds only what test_concurrency needs, with clang
-# and -DSRP_TSAN=ON, in build-tsan (BUILD_DIR overrides), then runs it. Exits non-zero on a race.
+# ThreadSanitizer over the concurrency test (README "Hardening"), the last stage of scripts/test.sh.
+# Builds only what test_concurrency needs (the library and the test), with clang and
+# -DSRP_TSAN=ON, in build-tsan (BUILD_DIR overrides), then runs it. Exits non-zero on a race.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$root/build-tsan}"
@@ -38,5 +37,16 @@ run=("$build/bin/test_concurrency")
 if command -v setarch >/dev/null 2>&1 && setarch "$(uname -m)" -R true 2>/dev/null; then
   run=(setarch "$(uname -m)" -R "${run[@]}")
 fi
-"${run[@]}"
-echo "== tsan: test_concurrency passed under ThreadSanitizer"
+log="$build/test_concurrency.log"
+if "${run[@]}" >"$log" 2>&1; then
+  tail -3 "$log"
+  echo "== tsan: test_concurrency passed under ThreadSanitizer"
+elif grep -q "ThreadSanitizer: unexpected memory mapping" "$log"; then
+  # The platform, not the code: TSan cannot place its shadow memory (and setarch -R is refused).
+  cat "$log"
+  echo "== tsan: SKIPPED: ThreadSanitizer cannot start on this kernel (address randomisation; see above)"
+else
+  cat "$log"
+  echo "== tsan: test_concurrency FAILED under ThreadSanitizer"
+  exit 1
+fi
