@@ -21,6 +21,8 @@ Box grow_box(const Box& box, double margin, int width, int height) {
 
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
 struct Particle {
   Eigen::Vector3d t = Eigen::Vector3d::Zero();   // camera_from_object translation
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
@@ -168,6 +170,17 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
   ObjectEstimate best;
   best.cost = INFINITY;
 
+  // d of one particle at a level: rendered over the level's background in the scratch's buffer.
+  auto particle_cost = [&](const Level& lv, const Particle& p, FilterScratch& sc) {
+    std::memcpy(sc.depth.data(), lv.background.data(), lv.view.size() * sizeof(float));
+    RenderItem item;
+    item.mesh = lv.mesh;
+    item.camera_from_object = to_pose(p).cast<float>();
+    item.label = 0;
+    sc.rasterizer.rasterize(lv.view.camera, &item, 1, sc.depth.data(), nullptr);
+    return roi_cost(lv.view, sc.depth.data(), s.likelihood);
+  };
+  const int flip_every = std::max(1, s.iterations / 10);
   const size_t grain = std::max<size_t>(8, np / size_t(4 * pool.size()) + 1);
   for (int it = 0; it < n_iter; ++it) {
     if (hook) hook();
@@ -178,23 +191,30 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     const uint64_t it_key = mix_seed(stream_key, uint64_t(it));
     pool.parallel_for(np, grain, [&](size_t b, size_t e, int slot) {
       FilterScratch& sc = scratch[size_t(slot)];
-      const size_t n = lv.view.size();
       for (size_t j = b; j < e; ++j) {
         Rng rng(mix_seed(it_key, j));
         cur[j] = it == 0 ? init_particle(rng) : diffuse(parents[j], rng, sig_t, sig_r);
-        std::memcpy(sc.depth.data(), lv.background.data(), n * sizeof(float));
-        RenderItem item;
-        item.mesh = lv.mesh;
-        item.camera_from_object = to_pose(cur[j]).cast<float>();
-        item.label = 0;
-        sc.rasterizer.rasterize(lv.view.camera, &item, 1, sc.depth.data(), nullptr);
-        cost[j] = roi_cost(lv.view, sc.depth.data(), s.likelihood);
+        cost[j] = particle_cost(lv, cur[j], sc);
       }
     });
     // Serial part: best so far, normalised weights, systematic resampling.
     size_t jbest = 0;
     for (size_t j = 1; j < np; ++j)
       if (cost[j] < cost[jbest]) jbest = j;
+    // 6-DoF flip test: depth seen from one side leaves the half-turns about the object's axes (a cup
+    // upside down, a box back to front) as deep local optima that diffusion rarely crosses. Every
+    // tenth of the run the best particle's three half-turns about its box centre are scored, and
+    // a better one takes its place (and so the resampling).
+    if (!s.three_dof && it > 0 && it % flip_every == 0) {
+      const Eigen::Vector3d c = cur[jbest].t + cur[jbest].q * centre;
+      for (int axis = 0; axis < 3; ++axis) {
+        Particle f = cur[jbest];
+        f.q = (cur[jbest].q * Eigen::Quaterniond(Eigen::AngleAxisd(kPi, Eigen::Vector3d::Unit(axis)))).normalized();
+        f.t = c - f.q * centre;
+        const double fc = particle_cost(lv, f, scratch[0]);
+        if (fc < cost[jbest]) cur[jbest] = f, cost[jbest] = fc;
+      }
+    }
     if (it >= n_coarse && cost[jbest] < best.cost) {
       best.cost = cost[jbest];
       best.camera_from_object = to_pose(cur[jbest]);

@@ -11,7 +11,10 @@
 // effective sample size >= ess_fraction * N (a wide early spread of d would otherwise collapse the
 // cloud onto one wrong mode; a converged cloud gets the full lambda). Coarse-to-fine: the first
 // `coarse_fraction` of the iterations render coarse_lod into a ROI of at most coarse_roi_side
-// pixels, the rest fine_lod at roi_side.
+// pixels, the rest fine_lod at roi_side. 6-DoF flip test: every tenth of the iterations the best
+// particle's three half-turns about its box centre (object x, y, z) are scored too, and a better one
+// replaces it before resampling (depth from one side leaves an upside-down cup or a back-to-front
+// box as a deep local optimum that the diffusion rarely leaves).
 // The result is the lowest-d particle of the fine stage.
 //
 // Deterministic: every random draw of particle j at iteration t comes from the stream
