@@ -296,7 +296,23 @@ ActionMotion ManipulationPlanner::plan_place(int instance, const PlaceTarget& ta
     w.world.detach();
     w.world.set_object_pose(instance, *rest);
     w.world.set_allowed_touch({instance, support});
-    const auto retreat = w.straight_line(descend->back(), translated(tcp, -w.options.approach_distance * approach));
+    auto retreat = w.straight_line(descend->back(), translated(tcp, -w.options.approach_distance * approach));
+    if (retreat) {
+      // The next transit starts where the retreat ends, with nothing allowed to touch: when the
+      // gripper is still within the padding of the support there (a tray's rim), it backs off
+      // straight up by up to lift_distance more.
+      w.world.set_allowed_touch({});
+      if (!w.valid(retreat->back())) {
+        w.world.set_allowed_touch({instance, support});
+        const Pose end = w.table_tcp(retreat->back());
+        const auto up = w.straight_line(retreat->back(), translated(end, Eigen::Vector3d(0, 0, w.options.lift_distance)));
+        w.world.set_allowed_touch({});
+        if (up && w.valid(up->back()))
+          retreat->insert(retreat->end(), up->begin() + 1, up->end());
+        else
+          retreat.reset();
+      }
+    }
     w.world.set_object_pose(instance, held_pose);
     w.world.attach(instance, object_from_tcp.inverse());
     if (!retreat) continue;
