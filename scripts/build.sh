@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Configures and builds libsrp into build/ (library at build/lib/libsrp.so, tool at build/bin/srp).
-# Extra arguments go to cmake's configure step. BUILD_DIR overrides the folder.
+# Extra arguments go to cmake's configure step. BUILD_DIR overrides the folder, BUILD_TYPE the
+# configuration (Release), BUILD_TARGET builds one target instead of all.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$root/build}"
@@ -13,4 +14,4 @@ if command -v ccache >/dev/null 2>&1; then
 fi
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" "${launcher[@]}" "$@" > "$build.configure.log" 2>&1 \
   || { cat "$build.configure.log"; exit 1; }
-cmake --build "$build" -j"$(nproc)"
+cmake --build "$build" -j"$(nproc)" ${BUILD_TARGET:+--target "$BUILD_TARGET"}

@@ -5,16 +5,8 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$root/build-tsan}"
-"$root/scripts/install-deps.sh"
-launcher=()
-if command -v ccache >/dev/null 2>&1; then
-  export CCACHE_BASEDIR="$root"
-  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-fi
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
-  -DCMAKE_CXX_COMPILER=clang++ -DSRP_TSAN=ON -DSRP_BUILD_BENCH=OFF "${launcher[@]}" >"$build.configure.log" 2>&1 \
-  || { cat "$build.configure.log"; exit 1; }
-cmake --build "$build" -j"$(nproc)" --target test_concurrency
+BUILD_DIR="$build" BUILD_TYPE=RelWithDebInfo BUILD_TARGET=test_concurrency CC=clang CXX=clang++ \
+  "$root/scripts/build.sh" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DSRP_TSAN=ON -DSRP_BUILD_BENCH=OFF
 
 # Mesa's llvmpipe (OSMesa) runs its own, uninstrumented threads; races inside it are not ours.
 # libgcc_s: llvmpipe JIT-compiles shaders during an OSMesa render and LLVM registers their unwind

@@ -239,19 +239,9 @@ static struct {
   srp_estimate_options quick; /* small particle counts */
 } g;
 
-static srp_pose identity_at(double x, double y, double z) {
-  srp_pose p;
-  p.p[0] = x;
-  p.p[1] = y;
-  p.p[2] = z;
-  p.q[0] = 1;
-  p.q[1] = p.q[2] = p.q[3] = 0;
-  return p;
-}
-
 static int make_fixtures(void) {
   char path[4096];
-  int x, y, x0 = W, y0 = H, x1 = -1, y1 = -1;
+  int x0, y0, x1, y1, box[4];
   snprintf(path, sizeof path, "%s/tableware", g.dir);
   if (srp_tableware_write(path, &g.catalog) != SRP_OK) return 0;
   if (srp_scene_load_json(SRP_DATA_DIR "/tray_init.json", &g.init) != SRP_OK) return 0;
@@ -267,29 +257,16 @@ static int make_fixtures(void) {
   g.k.width = W;
   g.k.height = H;
   g.placement.object_id = 7; /* the box */
-  g.placement.camera_from_object = identity_at(0, 0, 0.6);
+  g.placement.camera_from_object = pose_at(0, 0, 0.6);
   memset(&g.out, 0, sizeof g.out);
   g.out.depth = g.depth;
   g.out.depth_capacity = W * H;
   g.out.labels = g.labels;
   g.out.labels_capacity = W * H;
   if (srp_render(g.catalog, &g.k, &g.placement, 1, NULL, &g.out) != SRP_OK) return 0;
-  for (y = 0; y < H; ++y)
-    for (x = 0; x < W; ++x)
-      if (g.labels[y * W + x] == 0) {
-        if (x < x0) x0 = x;
-        if (y < y0) y0 = y;
-        if (x > x1) x1 = x;
-        if (y > y1) y1 = y;
-      }
-  if (x1 < x0) return 0;
-  srp_frame_init(&g.frame);
-  g.frame.intrinsics = g.k;
-  g.frame.depth.data = g.depth;
-  g.frame.depth.width = W;
-  g.frame.depth.height = H;
-  g.frame.depth.stride_bytes = W * (int32_t)sizeof(float);
-  g.frame.depth.format = SRP_DEPTH_F32;
+  if (!label_box(g.labels, W, H, 0, box)) return 0;
+  x0 = box[0], y0 = box[1], x1 = box[2], y1 = box[3];
+  float_depth_frame(&g.frame, &g.k, g.depth);
   memset(g.rgb, 128, sizeof g.rgb);
   memset(&g.det, 0, sizeof g.det);
   g.det.x = x0 - 2;
@@ -703,14 +680,14 @@ static void section_scene(void) {
   int32_t n = 0;
   char buf[16], path[4096];
   size_t needed = 0;
-  const srp_pose table = identity_at(0, 0, 1);
+  const srp_pose table = pose_at(0, 0, 1);
 
   VOID(srp_scene_destroy(NULL));
   FAILS(srp_scene_create(NULL, NULL, NULL, 0, NULL), SRP_E_INVALID_ARG, "out");
   FAILS(srp_scene_create(NULL, NULL, NULL, 1, &s), SRP_E_INVALID_ARG, "objects");
   CHECK(s == NULL);
   o.object_id = 7;
-  o.camera_from_object = identity_at(0, 0, 1);
+  o.camera_from_object = pose_at(0, 0, 1);
   o.score = 1;
   FAILS(srp_scene_create(NULL, NULL, &o, SIZE_MAX, &s), SRP_E_INVALID_ARG, "count");
   o.score = NAN;
@@ -846,7 +823,7 @@ static void section_graph(void) {
     srp_object_pose o[2];
     srp_scene *s = NULL;
     o[0].object_id = 4242;
-    o[0].camera_from_object = identity_at(0, 0, 1);
+    o[0].camera_from_object = pose_at(0, 0, 1);
     o[0].score = 1;
     o[1] = o[0];
     CHECK(srp_scene_create(NULL, NULL, o, 1, &s) == SRP_OK);
@@ -1302,13 +1279,13 @@ static void section_robot(void) {
   OK(srp_robot_camera_pose(g_robot, NULL, 0, &pose)); /* NULL q: home */
   FAILS(srp_robot_camera_pose(NULL, NULL, 0, &pose), SRP_E_INVALID_ARG, "robot");
   FAILS(srp_robot_camera_pose(g_robot, NULL, 0, NULL), SRP_E_INVALID_ARG, "out_base_from_camera");
-  pose = identity_at(0.5, 0, 0.8);
+  pose = pose_at(0.5, 0, 0.8);
   FAILS(srp_robot_ik(NULL, &pose, NULL, g_robot_dof, q), SRP_E_INVALID_ARG, "robot");
   FAILS(srp_robot_ik(g_robot, NULL, NULL, g_robot_dof, q), SRP_E_INVALID_ARG, "base_from_tcp");
   FAILS(srp_robot_ik(g_robot, &pose, NULL, g_robot_dof, NULL), SRP_E_INVALID_ARG, "out_q");
   FAILS(srp_robot_ik(g_robot, &pose, NULL, 0, q), SRP_E_INVALID_ARG, "num_joints");
   RUN_POKES("srp_robot_ik", call_ik_pose, pose, k_bad_poses, SRP_E_INVALID_ARG);
-  pose = identity_at(50, 0, 0); /* out of reach */
+  pose = pose_at(50, 0, 0); /* out of reach */
   FAILS(srp_robot_ik(g_robot, &pose, NULL, g_robot_dof, q), SRP_E_NO_SOLUTION, "");
 
   /* srp_plan with a robot: the motion options are checked before any planning. */
@@ -1320,7 +1297,7 @@ static void section_robot(void) {
   FAILS(srp_plan(g.catalog, g.init, g.goal, NULL, &options, NULL), SRP_E_INVALID_ARG, "out");
   FAILS(srp_plan(g.catalog, g.init, g.goal, NULL, &options, &tp), SRP_E_INVALID_ARG, "table_from_base");
   CHECK(tp == NULL);
-  options.table_from_base = identity_at(0, 0, 0);
+  options.table_from_base = pose_at(0, 0, 0);
   FAILS(srp_plan(g.catalog, g.empty, g.goal, NULL, &options, &tp), SRP_E_INVALID_ARG,
         "camera_from_table"); /* the empty scene has no table frame */
 

@@ -17,16 +17,6 @@ static void on_log(srp_log_level level, const char *message, void *user) {
   ++*(int *)user;
 }
 
-static srp_pose pose_at(double x, double y, double z) {
-  srp_pose p;
-  p.p[0] = x;
-  p.p[1] = y;
-  p.p[2] = z;
-  p.q[0] = 1;
-  p.q[1] = p.q[2] = p.q[3] = 0;
-  return p;
-}
-
 static srp_intrinsics vga(void) {
   srp_intrinsics k;
   k.fx = 572.4114;

@@ -35,6 +35,17 @@ static int g_passed = 0, g_failed = 0;
     }                                                                               \
   } while (0)
 
+/* A pose at (x, y, z) metres with the identity rotation. */
+static inline srp_pose pose_at(double x, double y, double z) {
+  srp_pose p;
+  p.p[0] = x;
+  p.p[1] = y;
+  p.p[2] = z;
+  p.q[0] = 1;
+  p.q[1] = p.q[2] = p.q[3] = 0;
+  return p;
+}
+
 /* A frame over a float depth image of k's size (metres, no padding). */
 static inline void float_depth_frame(srp_frame *frame, const srp_intrinsics *k, const float *depth) {
   srp_frame_init(frame);
