@@ -176,6 +176,14 @@ TEST(PerceiveEstimate, SameResultWithOneAndTwoThreadsAndSharedPrefixes) {
       EXPECT_TRUE(a.hypotheses[h].objects[k].camera_from_object.matrix() ==
                   b.hypotheses[h].objects[k].camera_from_object.matrix());
   }
+  // Fewer particles in the fine stage (resampled down at the switch): still thread-independent.
+  o.fine_particles = 24;
+  o.threads = 1;
+  const EstimateResult c = estimate_scene(f.depth, cam, tableware(), f.detections, 2, o);
+  o.threads = 2;
+  const EstimateResult d = estimate_scene(f.depth, cam, tableware(), f.detections, 2, o);
+  ASSERT_EQ(c.hypotheses.size(), d.hypotheses.size());
+  for (size_t h = 0; h < c.hypotheses.size(); ++h) EXPECT_EQ(c.hypotheses[h].cost, d.hypotheses[h].cost);
 }
 
 TEST(PerceiveEstimate, CancelAndTimeBudget) {
@@ -239,6 +247,10 @@ TEST(PerceiveEstimate, BadInputsNameTheField) {
   bad.particles = 0;
   EXPECT_EQ(code_of(f.depth, f.detections, 1, bad, &msg), SRP_E_INVALID_ARG);
   EXPECT_NE(msg.find("options.particles"), std::string::npos);
+  bad = small_budget();
+  bad.fine_particles = bad.particles + 1;
+  EXPECT_EQ(code_of(f.depth, f.detections, 1, bad, &msg), SRP_E_INVALID_ARG);
+  EXPECT_NE(msg.find("fine_particles"), std::string::npos);
   std::vector<Detection> unknown = f.detections;
   unknown[0].scores[42] = 0.3;
   EXPECT_EQ(code_of(f.depth, unknown, 1, small_budget()), SRP_E_NOT_FOUND);

@@ -35,11 +35,20 @@ EstimateOptions estimate_options_from_args(const Args& args, PoseMode fallback_m
   o.seed = uint64_t(args.get_int("seed", int(o.seed)));
   o.threads = args.get_int("threads", o.threads);
   o.time_budget_s = get_double(args, "budget", o.time_budget_s);
+  // Search tuning (estimator.hpp documents each).
+  o.fine_particles = args.get_int("fine-particles", o.fine_particles);
+  o.roi_side = args.get_int("roi-side", o.roi_side);
+  o.coarse_roi_side = args.get_int("coarse-roi-side", o.coarse_roi_side);
+  o.coarse_lod = args.get_int("coarse-lod", o.coarse_lod);
+  o.coarse_fraction = get_double(args, "coarse-fraction", o.coarse_fraction);
   o.timeout_returns_best = o.time_budget_s > 0;
   return o;
 }
 
-std::set<std::string> estimate_option_names() { return {"mode", "particles", "iterations", "seed", "threads", "budget"}; }
+std::set<std::string> estimate_option_names() {
+  return {"mode",     "particles",       "iterations", "seed",           "threads",        "budget",
+          "fine-particles", "roi-side", "coarse-roi-side", "coarse-lod", "coarse-fraction"};
+}
 
 std::function<bool(double)> terminal_progress(const std::string& label) {
   if (!stderr_is_terminal()) return nullptr;

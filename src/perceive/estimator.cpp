@@ -35,6 +35,8 @@ void check_options(const EstimateOptions& o) {
   if (o.coarse_roi_side < 4 || o.coarse_roi_side > 4096) bad("coarse_roi_side", "must be in [4, 4096]");
   if (!(o.coarse_fraction >= 0 && o.coarse_fraction < 1)) bad("coarse_fraction", "must be in [0, 1)");
   if (o.rank_side < 4 || o.rank_side > 4096) bad("rank_side", "must be in [4, 4096]");
+  if (o.coarse_lod < 0 || o.coarse_lod > 16) bad("coarse_lod", "must be in [0, 16]");
+  if (o.fine_particles < 0 || o.fine_particles > o.particles) bad("fine_particles", "must be in [0, particles]");
 }
 
 // The union of the candidate boxes as a ranking view: its bounding rectangle at <= rank_side
@@ -107,6 +109,8 @@ EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, con
   fs.roi_side = options.roi_side;
   fs.coarse_roi_side = options.coarse_roi_side;
   fs.coarse_fraction = options.coarse_fraction;
+  fs.coarse_lod = options.coarse_lod;
+  fs.fine_particles = options.fine_particles;
   const int k_obj = int(hyps.front().size());
   fs.iterations = std::max(1, options.iterations / k_obj);
   std::optional<Pose> table = options.camera_from_table;

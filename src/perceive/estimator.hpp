@@ -51,6 +51,8 @@ struct EstimateOptions {
   int roi_side = 64;               // fine ROI sampling (pixels on the long side)
   int coarse_roi_side = 32;        // coarse ROI sampling
   double coarse_fraction = 0.5;    // of each object's iterations at the coarse level
+  int coarse_lod = 1;              // mesh level of the coarse stage (ObjectModel::mesh_at_lod)
+  int fine_particles = 0;          // particles of the fine stage (0 = particles; at most particles)
   int rank_side = 160;             // ranking render resolution (long side of the union of boxes)
   std::optional<Pose> camera_from_table;  // fitted with fit_table_plane when absent (3-DoF: required
                                           // to succeed; 6-DoF: used when a plane is found)

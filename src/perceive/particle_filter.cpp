@@ -164,6 +164,10 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
   if (n_coarse > 0) levels[0] = make_level(depth, camera, roi, s.coarse_roi_side, coarse_mesh, fixed, s, scratch[0].rasterizer);
   for (auto& sc : scratch) sc.depth.resize(std::max(sc.depth.size(), levels[1].view.size()));
 
+  // Coarse-to-fine in the particle count too: the fine stage refines a cloud that the coarse stage
+  // has already concentrated, so it may run fewer particles (resampled down at the switch).
+  const size_t np_fine = s.fine_particles > 0 ? std::min(np, size_t(s.fine_particles)) : np;
+  auto particles_at = [&](int it) { return it < n_coarse ? np : np_fine; };
   std::vector<Particle> cur(np), parents(np);
   std::vector<double> cost(np), logw(np);
   std::vector<uint32_t> pick(np);
@@ -181,15 +185,16 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     return roi_cost(lv.view, sc.depth.data(), s.likelihood);
   };
   const int flip_every = std::max(1, s.iterations / 10);
-  const size_t grain = std::max<size_t>(8, np / size_t(4 * pool.size()) + 1);
   for (int it = 0; it < n_iter; ++it) {
     if (hook) hook();
     const Level& lv = levels[it < n_coarse ? 0 : 1];
+    const size_t n = particles_at(it), n_next = particles_at(it + 1);
+    const size_t grain = std::max<size_t>(8, n / size_t(4 * pool.size()) + 1);
     const double a = n_iter > 1 ? double(it) / double(n_iter - 1) : 1.0;
     const double sig_t = diameter * s.sigma_t_start * std::pow(s.sigma_t_end / s.sigma_t_start, a);
     const double sig_r = s.sigma_r_start * std::pow(s.sigma_r_end / s.sigma_r_start, a);
     const uint64_t it_key = mix_seed(stream_key, uint64_t(it));
-    pool.parallel_for(np, grain, [&](size_t b, size_t e, int slot) {
+    pool.parallel_for(n, grain, [&](size_t b, size_t e, int slot) {
       FilterScratch& sc = scratch[size_t(slot)];
       for (size_t j = b; j < e; ++j) {
         Rng rng(mix_seed(it_key, j));
@@ -199,7 +204,7 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     });
     // Serial part: best so far, normalised weights, systematic resampling.
     size_t jbest = 0;
-    for (size_t j = 1; j < np; ++j)
+    for (size_t j = 1; j < n; ++j)
       if (cost[j] < cost[jbest]) jbest = j;
     // 6-DoF flip test: depth seen from one side leaves the half-turns about the object's axes (a cup
     // upside down, a box back to front) as deep local optima that diffusion rarely crosses. Every
@@ -225,7 +230,7 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     // onto a few particles while a converged cloud still gets the full selection pressure.
     auto weights = [&](double lam) {
       double sum = 0, sum2 = 0;
-      for (size_t j = 0; j < np; ++j) {
+      for (size_t j = 0; j < n; ++j) {
         const double w = std::exp(-lam * (cost[j] - cost[jbest]));  // max log-weight subtracted: (0, 1]
         logw[j] = w;
         sum += w;
@@ -234,7 +239,7 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
       return sum * sum / sum2;
     };
     double lam = s.lambda;
-    const double ess_min = s.ess_fraction * double(np);
+    const double ess_min = s.ess_fraction * double(n);
     if (weights(lam) < ess_min) {
       double lo = 0, hi = lam;
       for (int b = 0; b < 24; ++b) {
@@ -245,17 +250,17 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
       weights(lam);
     }
     double wsum = 0;
-    for (size_t j = 0; j < np; ++j) wsum += logw[j];
+    for (size_t j = 0; j < n; ++j) wsum += logw[j];
     Rng rr(mix_seed(it_key, 0xFFFFFFFFull + np));
-    const double stepw = wsum / double(np);
+    const double stepw = wsum / double(n_next);
     double u = rr.uniform() * stepw, acc = logw[0];
     size_t k = 0;
-    for (size_t j = 0; j < np; ++j) {
-      while (u > acc && k + 1 < np) acc += logw[++k];
+    for (size_t j = 0; j < n_next; ++j) {
+      while (u > acc && k + 1 < n) acc += logw[++k];
       pick[j] = uint32_t(k);
       u += stepw;
     }
-    for (size_t j = 0; j < np; ++j) parents[j] = cur[pick[j]];
+    for (size_t j = 0; j < n_next; ++j) parents[j] = cur[pick[j]];
   }
   return best;
 }
