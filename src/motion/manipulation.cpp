@@ -268,7 +268,7 @@ ActionMotion ManipulationPlanner::plan_place(int instance, const PlaceTarget& ta
   const std::vector<Pose> candidates = place_candidates(w.world, instance, target, preferred, w.options.place_candidates);
   int resting = 0, free = 0, related = 0, reached = 0, descended = 0, retreated = 0;
   for (const Pose& c : candidates) {
-    const auto rest = drop_onto_support(w.world, model, c, target.supporter, instance);
+    const auto rest = drop_onto_support(w.world, model, c, target.supporter);
     if (!rest) continue;
     ++resting;
     const Pose release = translated(*rest, Eigen::Vector3d(0, 0, w.options.release_clearance));

@@ -118,27 +118,17 @@ std::vector<Pose> place_candidates(CollisionWorld& world, int object, const Plac
   return out;
 }
 
-std::optional<Pose> drop_onto_support(CollisionWorld& world, const ObjectModel& model, const Pose& candidate, int supporter,
-                                      int held) {
+std::optional<Pose> drop_onto_support(CollisionWorld& world, const ObjectModel& model, const Pose& candidate, int supporter) {
   const double on_table = -lowest_z(model, candidate.linear()) + 0.0005;
   if (supporter < 0) return at_height(candidate, on_table);
-  // It must come down onto the supporter: overlapping it from above, or missing it at table height,
-  // is no place on it.
   const ObjectModel& s = world.object_model(supporter);
-  const double above_supporter = highest_z(s, world.object_pose(supporter)) + on_table + 0.002;
-  if (world.object_hits(model, at_height(candidate, above_supporter), supporter)) return std::nullopt;
+  double hi = highest_z(s, world.object_pose(supporter)) + on_table + 0.002;
+  if (world.object_hits(model, at_height(candidate, hi), supporter)) return std::nullopt;
   double lo = on_table;
-  if (!world.object_hits(model, at_height(candidate, lo), supporter)) return std::nullopt;
-  // It stops on whatever it meets first on the way down: the supporter, or an object lying on or in
-  // it (a plate in the tray); the scene graph then judges whether the relation still holds.
-  double hi = above_supporter;
-  for (int i = 0; i < world.object_count(); ++i)
-    if (i != held && i != supporter) hi = std::max(hi, highest_z(world.object_model(i), world.object_pose(i)) + on_table + 0.002);
-  const std::vector<int> ignore{held, CollisionWorld::kTable};
-  if (world.object_in_collision(model, at_height(candidate, hi), ignore)) return std::nullopt;
+  if (!world.object_hits(model, at_height(candidate, lo), supporter)) return std::nullopt;  // misses the supporter
   while (hi - lo > 0.0005) {
     const double mid = 0.5 * (lo + hi);
-    (world.object_in_collision(model, at_height(candidate, mid), ignore) ? lo : hi) = mid;
+    (world.object_hits(model, at_height(candidate, mid), supporter) ? lo : hi) = mid;
   }
   return at_height(candidate, hi);
 }

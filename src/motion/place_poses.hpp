@@ -8,9 +8,9 @@
 // does not take the middle of a tray that others still need), else from the centre outwards; every
 // position first with one of four yaws (0, 90, -90, 180 degrees from the object's current yaw, in
 // turn), then with the others. Ring candidates keep the tilt the object has now (resting on the
-// same face). Heights come from dropping the object onto its support (bisection with FCL: it stops
-// on the supporter or on an object already lying on or in it); callers then check collisions, the
-// relation (scene graph) and reachability, and the first feasible candidate wins.
+// same face). Heights come from dropping the object onto its support (bisection against the
+// supporter's mesh with FCL); callers then check collisions, the relation (scene graph) and
+// reachability, and the first feasible candidate wins.
 #pragma once
 
 #include "motion/collision_world.hpp"
@@ -30,12 +30,9 @@ struct PlaceTarget {
 std::vector<Pose> place_candidates(CollisionWorld& world, int object, const PlaceTarget& target,
                                    const std::optional<Pose>& preferred, int max_candidates);
 
-// The candidate lowered onto its support: on the table (supporter -1), at table height; on or in a
-// supporter, the lowest height (to 0.5 mm) at which it overlaps nothing but the table on the way
-// down (it stops on the supporter or on an object already lying on or in it), ignoring world
-// object `held` (the object itself). nullopt when it overlaps the supporter even from above or
-// misses it altogether.
+// The candidate lowered onto its support: the lowest height (to 0.5 mm) at which it does not
+// overlap the supporter (or the table). nullopt when it overlaps the supporter even from above.
 std::optional<Pose> drop_onto_support(CollisionWorld& world, const ObjectModel& model, const Pose& candidate,
-                                      int supporter, int held);
+                                      int supporter);
 
 }  // namespace srp::motion
