@@ -18,6 +18,7 @@ option(SRP_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" O
 option(SRP_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; implies SRP_SANITIZE)" OFF)
 option(SRP_TSAN "Build with ThreadSanitizer (clang; not with SRP_SANITIZE; scripts/tsan.sh)" OFF)
 option(SRP_NATIVE "Tune for the build machine's CPU (-march=native)" OFF)
+option(SRP_BUILD_BASELINES "Build the paper's baselines in bench/baselines (needs libpcl-dev)" OFF)
 
 # ---- Dependencies: every one from Debian; a missing one names its package. -------------------
 find_package(PkgConfig)
@@ -200,6 +201,9 @@ if(SRP_BUILD_TESTS)
 endif()
 if(SRP_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SRP_BUILD_BASELINES)
+  add_subdirectory(bench/baselines)
 endif()
 
 # ---- Sanitizer build with clang, fuzz targets (README "Hardening") -----------------------------

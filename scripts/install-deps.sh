@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages libsrp needs, only those that are missing. Safe to run repeatedly.
+# --baselines adds PCL (libpcl-dev) for the opt-in baselines build (-DSRP_BUILD_BASELINES=ON);
+# the default build and CI do not need it.
 set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config
@@ -11,6 +13,7 @@ PACKAGES=(
   clang libclang-rt-14-dev valgrind libpng-dev
   python3-numpy python3-pytest python3-pip python3-setuptools python3-venv
 )
+if [ "${1:-}" = "--baselines" ]; then PACKAGES+=(libpcl-dev); fi
 missing=()
 for p in "${PACKAGES[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
