@@ -20,7 +20,7 @@ constexpr const char* kUsage =
     "usage: srp_baseline DATASET --method fpfh|ppf|bficp [--out CSV] [--scenes N] [--images K] [--seed S]\n";
 
 int run(int argc, char** argv) {
-  pcl::console::setVerbosityLevel(pcl::console::L_ERROR);  // no ICP "not enough correspondences" chatter
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);  // ICP reports too few correspondences as an error
   srp::cli::Args args(argc, argv, 1);
   args.allow_only({"method", "out", "scenes", "images", "seed"});
   if (args.positional().size() != 1 || !args.has("method")) srp::fail(SRP_E_INVALID_ARG, kUsage);
