@@ -2,7 +2,8 @@
 // trained once per object on its sampled surface (points + outward normals), matched on the
 // detection's scene cloud (normals towards the camera); its best poses are refined with
 // cv::ppf_match_3d::ICP (Picky ICP, point-to-plane, multi-resolution) and the one with the best
-// alignment score is kept. Upright sets: snapped upright and refined in 3-DoF (icp_refine.hpp).
+// alignment score is kept, each first refined like every baseline (icp_refine.hpp: the scene onto
+// the model; upright sets: snapped upright and refined in 3-DoF).
 // PPF voting and OpenCV's ICP draw no random numbers: the same input gives the same poses.
 #include "baseline_common.hpp"
 
@@ -61,8 +62,7 @@ class PpfIcp : public PoseMethod {
     icp.registerModelToScene(it->second.cloud, scene, poses);
     std::optional<PoseEstimate> best;
     for (const auto& p : poses) {
-      Pose pose = to_pose(p->pose);
-      if (in.upright) pose = refine_with_icp(in.model, *in.scene, pose, in.camera_from_table);
+      const Pose pose = refine_with_icp(in.model, *in.scene, to_pose(p->pose), in.upright ? in.camera_from_table : std::nullopt);
       const double score = alignment_score(in.model, *in.scene, pose);
       if (!best || score > best->score) best = PoseEstimate{pose, score};
     }
