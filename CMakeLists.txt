@@ -30,8 +30,8 @@ endmacro()
 srp_require(PkgConfig_FOUND pkg-config "pkg-config")
 find_package(Eigen3 3.3 CONFIG QUIET)
 srp_require(Eigen3_FOUND libeigen3-dev "Eigen 3")
-find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
-srp_require(OpenCV_FOUND libopencv-dev "OpenCV (core, imgproc, imgcodecs)")
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs rgbd)
+srp_require(OpenCV_FOUND libopencv-contrib-dev "OpenCV (core, imgproc, imgcodecs; rgbd from contrib for LINEMOD)")
 pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
 srp_require(OSMESA_FOUND libosmesa6-dev "OSMesa")
 find_package(assimp CONFIG QUIET)
@@ -119,7 +119,7 @@ target_include_directories(srp_internal SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR} ${
                            ${SRP_BULLET_INCLUDE_DIRS})
 target_link_libraries(srp_internal
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs PkgConfig::OSMESA assimp::assimp
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_rgbd PkgConfig::OSMESA assimp::assimp
           meshoptimizer::meshoptimizer fcl urdfdom::urdfdom_model ${CHOLMOD_LIBRARY} ${OMPL_LIBRARIES} ${BULLET_LIBRARIES})
 set_target_properties(srp_internal PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 

@@ -110,6 +110,19 @@ FrameInput frame_from_c(const srp_frame* frame, const std::string& what) {
   return in;
 }
 
+RgbImage color_from_c(const srp_image_view& v) {
+  RgbImage out(v.width, v.height);
+  for (int y = 0; y < v.height; ++y) {
+    const uint8_t* row = v.data + size_t(y) * size_t(v.stride_bytes);
+    for (int x = 0; x < v.width; ++x) {
+      const uint8_t* p = row + 3 * size_t(x);
+      out.at(x, y) = v.format == SRP_PIXEL_BGR8 ? std::array<uint8_t, 3>{p[2], p[1], p[0]}
+                                                 : std::array<uint8_t, 3>{p[0], p[1], p[2]};
+    }
+  }
+  return out;
+}
+
 }  // namespace srp::capi
 
 extern "C" {

@@ -4,6 +4,7 @@
 #include "core/camera.hpp"
 #include "core/image.hpp"
 #include "core/pose.hpp"
+#include "io/image_io.hpp"
 
 #include <srp/srp.h>
 
@@ -25,5 +26,7 @@ struct FrameInput {
   std::optional<Pose> camera_from_table;
 };
 FrameInput frame_from_c(const srp_frame* frame, const std::string& what);
+// The frame's colour image as RGB (a validated view; BGR is swapped).
+RgbImage color_from_c(const srp_image_view& view);
 
 }  // namespace srp::capi

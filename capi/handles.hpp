@@ -90,3 +90,17 @@ struct srp_sim_robot {
   std::unique_ptr<srp::execute::SimulatedRobot> sim;
   std::vector<float> depth;  // the last observation, which srp_controller.observe points into
 };
+
+#include "perceive/linemod_detector.hpp"
+
+struct srp_detector {
+  srp::LinemodDetector detector;  // immutable after create
+  bool from_cache = false;
+  double build_seconds = 0;
+};
+
+struct srp_detections {
+  std::vector<srp_detection> array;  // class_ids / class_scores point into the two below
+  std::vector<int32_t> class_ids;
+  std::vector<double> class_scores;
+};

@@ -170,6 +170,8 @@ typedef union {
   srp_intrinsics intrinsics;
   srp_pose pose;
   srp_detection detection;
+  srp_detector_options detector;
+  srp_detector_info detector_info;
   unsigned char bytes[2048];
   long double align_;
 } any_struct;
@@ -1367,6 +1369,150 @@ static void section_robot(void) {
   g_robot = NULL;
 }
 
+/* ---- the built-in detector ---------------------------------------------------------------------- */
+static srp_detector_options g_detector_options; /* a tiny view set: fast to build */
+static srp_status call_detector_options(void *s) {
+  srp_detector *d = NULL;
+  srp_status st = srp_detector_create_linemod(g.catalog, &g.k, (const srp_detector_options *)s, NULL, &d);
+  srp_detector_destroy(d);
+  return st;
+}
+static srp_detector *g_detector;
+static srp_status call_detect_frame(void *s) {
+  srp_detections *out = NULL;
+  srp_status st = srp_detect(g_detector, g.catalog, (const srp_frame *)s, &out);
+  srp_detections_destroy(out);
+  return st;
+}
+static srp_status call_detector_info(void *s) { return srp_detector_get_info(g_detector, (srp_detector_info *)s); }
+
+static void section_detect(void) {
+  srp_detector *d = (srp_detector *)&g;
+  srp_detections *dets = (srp_detections *)&g;
+  const srp_detection *array = NULL;
+  size_t count = 7;
+  srp_detector_info info;
+  srp_frame f;
+  srp_intrinsics k2;
+  srp_catalog *other = NULL;
+  char path[4096], cache[4096];
+  FILE *file;
+  static const poke bad_options[] = {
+      P_I32(srp_detector_options, view_points, 0, "view_points"),
+      P_I32(srp_detector_options, view_points, INT32_MAX, "view_points"),
+      P_I32(srp_detector_options, in_plane_steps, -1, "in_plane_steps"),
+      P_I32(srp_detector_options, num_distances, 0, "num_distances"),
+      P_F64(srp_detector_options, min_distance, NAN, "min_distance"),
+      P_F64(srp_detector_options, max_distance, INFINITY, "max_distance"),
+      P_F64(srp_detector_options, min_distance, 0.0, "min_distance"),
+      P_F64(srp_detector_options, max_distance, 0.1, "max_distance"), /* below min */
+      P_F64(srp_detector_options, match_threshold, 0.0, "match_threshold"),
+      P_F64(srp_detector_options, match_threshold, 101.0, "match_threshold"),
+      P_F64(srp_detector_options, match_threshold, NAN, "match_threshold"),
+      P_F64(srp_detector_options, nms_iou, -1.0, "nms_iou"),
+      P_I32(srp_detector_options, max_detections, 0, "max_detections"),
+      P_I32(srp_detector_options, threads, -1, "threads"),
+  };
+
+  VOID(srp_detector_options_init(NULL));
+  VOID(srp_detector_destroy(NULL));
+  VOID(srp_detections_destroy(NULL));
+  srp_detector_options_init(&g_detector_options);
+  g_detector_options.view_points = 4;
+  g_detector_options.in_plane_steps = 1;
+  g_detector_options.num_distances = 1;
+  g_detector_options.min_distance = g_detector_options.max_distance = 0.6;
+  g_detector_options.threads = 1;
+  FAILS(srp_detector_create_linemod(g.catalog, &g.k, &g_detector_options, NULL, NULL), SRP_E_INVALID_ARG, "out");
+  FAILS(srp_detector_create_linemod(NULL, &g.k, &g_detector_options, NULL, &d), SRP_E_INVALID_ARG, "catalog");
+  CHECK(d == NULL);
+  FAILS(srp_detector_create_linemod(g.catalog, NULL, &g_detector_options, NULL, &d), SRP_E_INVALID_ARG, "intrinsics");
+  k2 = g.k;
+  k2.fx = NAN;
+  FAILS(srp_detector_create_linemod(g.catalog, &k2, &g_detector_options, NULL, &d), SRP_E_INVALID_ARG, "fx");
+  RUN_STRUCT_SIZES("srp_detector_create_linemod", call_detector_options, g_detector_options);
+  RUN_POKES("srp_detector_create_linemod", call_detector_options, g_detector_options, bad_options, SRP_E_INVALID_ARG);
+  snprintf(path, sizeof path, "%s/empty.json/templates.yml.gz", g.dir); /* under a regular file */
+  FAILS(srp_detector_create_linemod(g.catalog, &g.k, &g_detector_options, path, &d), SRP_E_IO, "cache");
+  snprintf(path, sizeof path, "%s/not_a_cache.yml", g.dir);
+  file = fopen(path, "wb");
+  if (file) {
+    fputs("%YAML:1.0\n---\nhello: 1\n", file);
+    fclose(file);
+  }
+  FAILS(srp_detector_create_linemod(g.catalog, &g.k, &g_detector_options, path, &d), SRP_E_FORMAT, "not a LINEMOD");
+  snprintf(cache, sizeof cache, "%s/tableware_templates.yml.gz", g.dir);
+  remove(cache);
+  OK(srp_detector_create_linemod(g.catalog, &g.k, &g_detector_options, cache, &g_detector));
+  if (!g_detector) return;
+  /* The cache was written: loading it again works, with other intrinsics it is rejected. */
+  OK(srp_detector_create_linemod(g.catalog, &g.k, &g_detector_options, cache, &d));
+  info.struct_size = sizeof info;
+  OK(srp_detector_get_info(d, &info));
+  CHECK(info.from_cache == 1);
+  srp_detector_destroy(d);
+  k2 = g.k;
+  k2.fx = 61;
+  FAILS(srp_detector_create_linemod(g.catalog, &k2, &g_detector_options, cache, &d), SRP_E_INVALID_ARG, "camera");
+
+  /* Another catalog (the box alone): its cache and its detections are rejected. */
+  snprintf(path, sizeof path, "%s/box_only.json", g.dir);
+  file = fopen(path, "wb");
+  if (file) {
+    fputs("{\"objects\": [{\"id\": 7, \"name\": \"box\", \"mesh\": \"tableware/box.ply\", \"unit_scale\": 1}]}\n", file);
+    fclose(file);
+  }
+  OK(srp_catalog_load(path, NULL, &other));
+  if (other) {
+    FAILS(srp_detector_create_linemod(other, &g.k, &g_detector_options, cache, &d), SRP_E_INVALID_ARG,
+          "another catalog");
+    FAILS(srp_detect(g_detector, other, &g.frame, &dets), SRP_E_INVALID_ARG, "another catalog");
+    CHECK(dets == NULL);
+    srp_catalog_destroy(other);
+  }
+
+  FAILS(srp_detector_get_info(NULL, &info), SRP_E_INVALID_ARG, "detector");
+  FAILS(srp_detector_get_info(g_detector, NULL), SRP_E_INVALID_ARG, "out");
+  RUN_STRUCT_SIZES("srp_detector_get_info", call_detector_info, info);
+
+  FAILS(srp_detect(g_detector, g.catalog, &g.frame, NULL), SRP_E_INVALID_ARG, "out");
+  FAILS(srp_detect(NULL, g.catalog, &g.frame, &dets), SRP_E_INVALID_ARG, "detector");
+  FAILS(srp_detect(g_detector, NULL, &g.frame, &dets), SRP_E_INVALID_ARG, "catalog");
+  FAILS(srp_detect(g_detector, g.catalog, NULL, &dets), SRP_E_INVALID_ARG, "frame");
+  RUN_STRUCT_SIZES("srp_detect", call_detect_frame, g.frame);
+  RUN_POKES("srp_detect", call_detect_frame, g.frame, k_bad_frames, SRP_E_INVALID_ARG);
+  huge_frame(&f);
+  FAILS(srp_detect(g_detector, g.catalog, &f, &dets), SRP_E_INVALID_ARG, "size");
+  f = g.frame; /* a frame of another camera than the detector's */
+  f.intrinsics.fx = 61;
+  FAILS(srp_detect(g_detector, g.catalog, &f, &dets), SRP_E_INVALID_ARG, "intrinsics");
+  f = g.frame; /* colour of another size */
+  f.color.data = g.rgb;
+  f.color.width = W / 2;
+  f.color.height = H;
+  f.color.stride_bytes = W * 3;
+  f.color.format = SRP_PIXEL_RGB8;
+  FAILS(srp_detect(g_detector, g.catalog, &f, &dets), SRP_E_INVALID_ARG, "color");
+  f.color.width = W;
+  OK(srp_detect(g_detector, g.catalog, &f, &dets)); /* colour + depth */
+  srp_detections_destroy(dets);
+  OK(srp_detect(g_detector, g.catalog, &g.frame, &dets)); /* depth only */
+  FAILS(srp_detections_get(NULL, &array, &count), SRP_E_INVALID_ARG, "detections");
+  CHECK(array == NULL && count == 0);
+  FAILS(srp_detections_get(dets, NULL, &count), SRP_E_INVALID_ARG, "out_array");
+  FAILS(srp_detections_get(dets, &array, NULL), SRP_E_INVALID_ARG, "out_count");
+  OK(srp_detections_get(dets, &array, &count));
+  if (count > 0) {
+    srp_scene *s = NULL;
+    CHECK(array != NULL && array[0].num_scores >= 1);
+    ANY(srp_estimate(g.catalog, &g.frame, array, count, 1, &g.quick, &s)); /* straight into DIGEST */
+    srp_scene_destroy(s);
+  }
+  srp_detections_destroy(dets);
+  srp_detector_destroy(g_detector);
+  g_detector = NULL;
+}
+
 /* ---- coverage of the header --------------------------------------------------------------------- */
 /* Every "SRP_API <type> srp_name(" declaration of the header must have been recorded. */
 static void check_header_coverage(void) {
@@ -1425,6 +1571,7 @@ int main(int argc, char **argv) {
   section_graph();
   section_plan();
   section_estimate();
+  section_detect();
   section_robot();
   free_fixtures();
   check_header_coverage();

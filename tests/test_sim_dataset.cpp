@@ -5,7 +5,7 @@
 #include "model/tableware.hpp"
 #include "render/cpu_rasterizer.hpp"
 #include "sim/benchmark_sets.hpp"
-#include "sim/color_render.hpp"
+#include "sim/table_mesh.hpp"
 #include "sim/gt_detections.hpp"
 #include "support/test_support.hpp"
 

@@ -693,6 +693,73 @@ SRP_API srp_status srp_scene_estimate_info(const srp_scene *scene, srp_estimate_
 /* Log-likelihood (-lambda * d) of hypothesis index in [0, num_hypotheses); -inf if unfinished. */
 SRP_API srp_status srp_scene_hypothesis_log_likelihood(const srp_scene *scene, int32_t index, double *out);
 
+/* ---------------------------------------------------------------------------------------------
+ * Built-in detector: LINEMOD (OpenCV contrib cv::linemod) with templates rendered from the
+ * catalog's meshes over a view sphere, so it needs no training images. Its detections go straight
+ * to srp_estimate. A detector is used by one thread at a time; distinct detectors are independent.
+ * ------------------------------------------------------------------------------------------- */
+typedef struct srp_detector srp_detector;
+/* Detections made by srp_detect: an array of srp_detection whose class_ids / class_scores point
+ * into the handle (valid until srp_detections_destroy). */
+typedef struct srp_detections srp_detections;
+
+typedef struct srp_detector_options {
+  uint32_t struct_size;
+  /* Template views (they change the templates; a cache built with others is rejected):
+   * view_points directions on the whole sphere around each object (Fibonacci spiral) x
+   * in_plane_steps rolls about the optical axis (360 / steps degrees apart) x num_distances
+   * distances spaced geometrically over [min_distance, max_distance] metres. Defaults 30 x 8 x 2
+   * over [0.7, 1.3] (480 views per object); a fuller set is e.g. 80 x 12 x 3 over [0.6, 1.6]. */
+  int32_t view_points;       /* 1..10000 */
+  int32_t in_plane_steps;    /* 1..360 */
+  double min_distance, max_distance; /* 0.05 <= min <= max <= 20 */
+  int32_t num_distances;     /* 1..32 */
+  /* Matching (free to change for a cached template set): */
+  double match_threshold;    /* LINEMOD similarity in percent, (0, 100]; 80 */
+  double nms_iou;            /* boxes overlapping a kept box at least this much merge into it; 0.5 */
+  int32_t max_detections;    /* 1..10000; 10 */
+  int32_t threads;           /* template building; 0 = all cores */
+  srp_progress_fn progress;  /* template building; may be NULL */
+  void *progress_user;
+} srp_detector_options;
+
+SRP_API void srp_detector_options_init(srp_detector_options *options);
+
+/* Makes a LINEMOD detector for `catalog`'s objects seen by a camera with `intrinsics` (frames given
+ * to srp_detect must have the same intrinsics). cache_path may be NULL (build in memory); else when
+ * the file exists its templates are loaded (SRP_E_INVALID_ARG when it was built for another
+ * catalog, camera or view sampling, SRP_E_FORMAT when it is not a template cache; it is never
+ * rebuilt silently), and when it does not exist the templates are built and written to it
+ * (SRP_E_IO when that fails). Other statuses: SRP_E_INVALID_ARG (NULL, options out of range, an
+ * empty catalog), SRP_E_CANCELLED. The catalog is borrowed for the call only. */
+SRP_API srp_status srp_detector_create_linemod(const srp_catalog *catalog, const srp_intrinsics *intrinsics,
+                                               const srp_detector_options *options, const char *cache_path,
+                                               srp_detector **out);
+SRP_API void srp_detector_destroy(srp_detector *detector);
+
+typedef struct srp_detector_info {
+  uint32_t struct_size;
+  int32_t num_classes;       /* catalog objects with at least one template */
+  int32_t num_templates;
+  int32_t from_cache;        /* 1 when the templates were loaded from cache_path */
+  double build_seconds;      /* building or loading time */
+} srp_detector_info;
+
+/* Set out->struct_size = sizeof(srp_detector_info) before the call. */
+SRP_API srp_status srp_detector_get_info(const srp_detector *detector, srp_detector_info *out);
+
+/* Detects the catalog's objects in `frame` (colour and depth; without colour, frame->color.data ==
+ * NULL, only the templates' depth-normal features are matched). `catalog` must be the one the
+ * detector was made for (same objects and meshes), else SRP_E_INVALID_ARG. Also SRP_E_INVALID_ARG
+ * for NULL, a bad frame, or intrinsics other than the detector's. *out may hold no detections. */
+SRP_API srp_status srp_detect(const srp_detector *detector, const srp_catalog *catalog, const srp_frame *frame,
+                              srp_detections **out);
+/* The detections as an array for srp_estimate: *out_array (NULL when *out_count is 0) stays valid
+ * until the handle is destroyed; each has num_scores >= 1 (catalog ids and similarity / 100). */
+SRP_API srp_status srp_detections_get(const srp_detections *detections, const srp_detection **out_array,
+                                      size_t *out_count);
+SRP_API void srp_detections_destroy(srp_detections *detections);
+
 
 /* ---------------------------------------------------------------------------------------------
  * Execution (srp_execute): runs a plan made with a robot through a controller — the host's arm

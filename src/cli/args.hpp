@@ -3,6 +3,7 @@
 
 #include "core/error.hpp"
 
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <string>
@@ -49,6 +50,14 @@ class Args {
     } catch (...) {
     }
     fail(SRP_E_INVALID_ARG, "--" + name + " expects an integer, got '" + get(name) + "'");
+  }
+  double get_double(const std::string& name, double fallback) const {
+    if (!has(name)) return fallback;
+    const std::string v = get(name);
+    char* end = nullptr;
+    const double d = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end != '\0') fail(SRP_E_INVALID_ARG, "--" + name + " expects a number, got '" + v + "'");
+    return d;
   }
   // Fails on any option not in `known`, so a typo is an error rather than silently ignored.
   void allow_only(const std::set<std::string>& known) const {

@@ -8,8 +8,14 @@
 // visib_fract), and N_c = the image's GT instance count (the number
 // of detections without scene_gt.json). The mode defaults to 3dof for sets whose dataset_info.json
 // says "pose_mode": "upright", else 6dof. Each result row's time is its image's seconds.
+// --detector linemod (cli/detector_args.hpp) detects instead, on rgb/ + depth (depth alone where an
+// image has no rgb/ file), with one template set for the dataset's models and the first image's
+// camera (every image must share it); DIGEST gets the N_c + E most confident boxes
+// (--extra-detections E, default 0), and the detection recall against the GT visible boxes
+// (IoU >= 0.5; the right label top-scored, or among the box's scores) is printed.
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/detector_args.hpp"
 #include "cli/estimate_args.hpp"
 #include "io/bop.hpp"
 #include "io/image_io.hpp"
@@ -24,6 +30,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 namespace srp::cli {
 
@@ -50,13 +57,40 @@ Detection to_detection(const std::array<double, 4>& bbox, int obj_id, double sco
   return d;
 }
 
+// Detection recall against the GT visible boxes that `srp eval` counts as targets.
+struct LinemodRecall {
+  int targets = 0, top = 0, any = 0;
+  void add(const std::vector<Detection>& found, const std::vector<BopGt>& gt, const std::vector<BopGtInfo>& info) {
+    for (size_t k = 0; k < gt.size() && k < info.size(); ++k) {
+      if (!counts_as_visible(info[k], 0.1) || info[k].bbox_visib[2] <= 0) continue;
+      ++targets;
+      const Box g{info[k].bbox_visib[0], info[k].bbox_visib[1], info[k].bbox_visib[2], info[k].bbox_visib[3]};
+      bool is_top = false, is_any = false;
+      for (const Detection& d : found) {
+        if (box_iou(d.box, g) < 0.5) continue;
+        is_top = is_top || d.best_label() == gt[k].obj_id;
+        is_any = is_any || d.scores.count(gt[k].obj_id);
+      }
+      top += is_top, any += is_any;
+    }
+  }
+};
+
 }  // namespace
 
 int cmd_bench(int argc, char** argv) {
   Args args(argc, argv, 2);
   std::set<std::string> known = estimate_option_names();
-  known.insert({"out", "detections", "scenes", "images"});
+  known.insert({"out", "detections", "scenes", "images", "extra-detections"});
+  const std::set<std::string> detector_flags = detector_option_names();
+  known.insert(detector_flags.begin(), detector_flags.end());
   args.allow_only(known);
+  const bool linemod = wants_linemod(args);
+  const int extra_detections = args.get_int("extra-detections", 0);
+  if (extra_detections < 0) fail(SRP_E_INVALID_ARG, "--extra-detections must be >= 0");
+  std::optional<LinemodDetector> detector;
+  LinemodRecall recall;
+  std::vector<double> detect_seconds;
   if (args.positional().size() != 1)
     fail(SRP_E_INVALID_ARG, "usage: srp bench DATASET [--out RESULTS.csv] [--detections FILE] [--scenes N] [--images K]");
   const fs::path dataset = args.positional()[0];
@@ -82,11 +116,11 @@ int cmd_bench(int argc, char** argv) {
     std::map<int, std::vector<BopGt>> gt;
     std::map<int, std::vector<BopGtInfo>> info;
     if (fs::exists(dir / "scene_gt.json")) gt = read_scene_gt((dir / "scene_gt.json").string());
-    const bool have_dets = fs::exists(dir / det_file);
+    const bool have_dets = !linemod && fs::exists(dir / det_file);
     std::map<int, std::vector<sim::Detection>> dets;
     if (have_dets) dets = sim::read_detections_json((dir / det_file).string());
     else if (fs::exists(dir / "scene_gt_info.json")) info = read_scene_gt_info((dir / "scene_gt_info.json").string());
-    else fail(SRP_E_NOT_FOUND, (dir / det_file).string() + ": no detections (nor scene_gt_info.json for GT boxes)");
+    else if (!linemod) fail(SRP_E_NOT_FOUND, (dir / det_file).string() + ": no detections (nor scene_gt_info.json for GT boxes)");
     int done = 0;
     for (const auto& [im, cam] : cameras) {
       if (done++ >= max_images) break;
@@ -97,7 +131,19 @@ int cmd_bench(int argc, char** argv) {
       camera.width = depth.width;
       camera.height = depth.height;
       std::vector<Detection> detections;
-      if (have_dets) {
+      const int count = gt.count(im) ? int(gt[im].size()) : int(detections.size());
+      if (linemod) {
+        if (!detector) detector = make_linemod_detector(args, catalog, camera);
+        const fs::path rgb_path = dir / "rgb" / name;
+        const RgbImage rgb = fs::exists(rgb_path) ? read_rgb_png(rgb_path.string()) : RgbImage();
+        const auto t0 = std::chrono::steady_clock::now();
+        detections = detector->detect(depth, rgb.empty() ? nullptr : &rgb);
+        detect_seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        recall.add(detections, gt[im], info[im]);
+        std::stable_sort(detections.begin(), detections.end(),
+                         [](const Detection& a, const Detection& b) { return a.best_score() > b.best_score(); });
+        if (count > 0 && detections.size() > size_t(count + extra_detections)) detections.resize(size_t(count + extra_detections));
+      } else if (have_dets) {
         for (const auto& d : dets[im]) detections.push_back(to_detection(d.bbox, d.obj_id, d.score));
       } else {
         const auto& g = gt[im];
@@ -112,7 +158,6 @@ int cmd_bench(int argc, char** argv) {
                                             g[k].obj_id, score));
         }
       }
-      const int count = gt.count(im) ? int(gt[im].size()) : int(detections.size());
       EstimateOptions o = base;
       if (cam.camera_from_world) o.camera_from_table = cam.camera_from_world;
       o.progress = terminal_progress("scene " + std::to_string(scene_id) + " image " + std::to_string(im));
@@ -139,6 +184,13 @@ int cmd_bench(int argc, char** argv) {
   std::sort(sorted.begin(), sorted.end());
   std::printf("%d images (%d without a result), %zu objects estimated, median %.2f s per image -> %s\n", images, failures,
               results.size(), sorted.empty() ? 0.0 : sorted[sorted.size() / 2], out.string().c_str());
+  if (linemod) {
+    std::sort(detect_seconds.begin(), detect_seconds.end());
+    std::printf("linemod: median %.2f s per detection; recall %d/%d with the right label top-scored, %d/%d with it "
+                "among the box's scores (GT visible boxes, IoU >= 0.5)\n",
+                detect_seconds.empty() ? 0.0 : detect_seconds[detect_seconds.size() / 2], recall.top, recall.targets,
+                recall.any, recall.targets);
+  }
   std::string subset;
   if (args.has("scenes")) subset += " --scenes " + args.get("scenes");
   if (args.has("images")) subset += " --images " + args.get("images");

@@ -1,13 +1,17 @@
 // srp estimate: DIGEST on one RGB-D frame from files.
-//   srp estimate --catalog PATH|tableware --depth D.png --camera CAMERA.json --detections DET.json
-//                --count N [--rgb R.png] [--out SCENE.json] [--overlay OUT.png]
+//   srp estimate --catalog PATH|tableware --depth D.png --camera CAMERA.json
+//                (--detections DET.json | --detector linemod [detector options, cli/detector_args.hpp])
+//                --count N [--rgb R.png] [--out SCENE.json] [--overlay OUT.png] [--detections-out DET.json]
 //                [--mode 6dof|3dof] [--particles P] [--iterations I] [--seed S] [--threads T] [--budget S]
 // CAMERA.json is a BOP camera file ({"fx", "fy", "cx", "cy", "width", "height", "depth_scale"}:
 // depth_scale millimetres per PNG unit, 1 when absent). DET.json is a detections JSON file
-// (perceive/detections.hpp). Prints each estimated object and how the estimate was found; the
+// (perceive/detections.hpp); --detector linemod detects with templates rendered from the catalog
+// (matched on colour + depth with --rgb, else on depth alone), --detections-out writes what it found.
+// Prints each estimated object and how the estimate was found; the
 // overlay draws each object's silhouette and label colour over the colour image (or the depth).
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/detector_args.hpp"
 #include "cli/estimate_args.hpp"
 #include "io/image_io.hpp"
 #include "io/scene_json.hpp"
@@ -67,13 +71,17 @@ CameraFile read_camera_json(const std::string& path) {
 int cmd_estimate(int argc, char** argv) {
   Args args(argc, argv, 2);
   std::set<std::string> known = estimate_option_names();
-  known.insert({"catalog", "depth", "camera", "detections", "count", "rgb", "out", "overlay"});
+  known.insert({"catalog", "depth", "camera", "detections", "count", "rgb", "out", "overlay", "detections-out"});
+  const std::set<std::string> detector_flags = detector_option_names();
+  known.insert(detector_flags.begin(), detector_flags.end());
   args.allow_only(known);
-  for (const char* required : {"catalog", "depth", "camera", "detections", "count"})
-    if (!args.has(required))
-      fail(SRP_E_INVALID_ARG, std::string("--") + required +
-                                  " is required (srp estimate --catalog C --depth D.png --camera CAM.json "
-                                  "--detections DET.json --count N [--out SCENE.json] [--overlay OUT.png])");
+  const char* usage = " (srp estimate --catalog C --depth D.png --camera CAM.json "
+                      "(--detections DET.json | --detector linemod) --count N [--out SCENE.json] [--overlay OUT.png])";
+  for (const char* required : {"catalog", "depth", "camera", "count"})
+    if (!args.has(required)) fail(SRP_E_INVALID_ARG, std::string("--") + required + " is required" + usage);
+  const bool linemod = wants_linemod(args);
+  if (linemod == args.has("detections"))
+    fail(SRP_E_INVALID_ARG, std::string("give exactly one of --detections and --detector") + usage);
   const std::string catalog_path = args.get("catalog");
   const Catalog catalog = catalog_path == "tableware" ? make_tableware() : load_catalog(catalog_path);
   const CameraFile cam = read_camera_json(args.get("camera"));
@@ -87,7 +95,18 @@ int cmd_estimate(int argc, char** argv) {
     if (rgb.width != depth.width || rgb.height != depth.height)
       fail(SRP_E_INVALID_ARG, "--rgb " + args.get("rgb") + " is not the depth image's size");
   }
-  const std::vector<Detection> detections = read_detections(args.get("detections"));
+  std::vector<Detection> detections;
+  if (linemod) {
+    const LinemodDetector detector = make_linemod_detector(args, catalog, cam.camera);
+    const auto t0 = std::chrono::steady_clock::now();
+    detections = detector.detect(depth, rgb.empty() ? nullptr : &rgb);
+    std::printf("linemod: %zu detections in %.2f s (%s)\n", detections.size(),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                rgb.empty() ? "depth normals only" : "colour gradients + depth normals");
+  } else {
+    detections = read_detections(args.get("detections"));
+  }
+  if (args.has("detections-out")) write_detections(detections, args.get("detections-out"));
   EstimateOptions options = estimate_options_from_args(args);
   options.progress = terminal_progress("estimating");
   const auto t0 = std::chrono::steady_clock::now();

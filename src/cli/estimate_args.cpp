@@ -8,15 +8,6 @@ namespace srp::cli {
 
 namespace {
 
-double get_double(const Args& args, const std::string& name, double fallback) {
-  if (!args.has(name)) return fallback;
-  char* end = nullptr;
-  const std::string v = args.get(name);
-  const double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0') fail(SRP_E_INVALID_ARG, "--" + name + " expects a number, got '" + v + "'");
-  return d;
-}
-
 bool stderr_is_terminal() { return ::isatty(2) == 1; }
 
 }  // namespace
@@ -34,7 +25,7 @@ EstimateOptions estimate_options_from_args(const Args& args, PoseMode fallback_m
   o.iterations = args.get_int("iterations", o.iterations);
   o.seed = uint64_t(args.get_int("seed", int(o.seed)));
   o.threads = args.get_int("threads", o.threads);
-  o.time_budget_s = get_double(args, "budget", o.time_budget_s);
+  o.time_budget_s = args.get_double("budget", o.time_budget_s);
   o.timeout_returns_best = o.time_budget_s > 0;
   return o;
 }

@@ -5,7 +5,7 @@
 #include "motion/kinematics.hpp"
 #include "motion/path_planner.hpp"
 #include "render/cpu_rasterizer.hpp"
-#include "sim/color_render.hpp"
+#include "sim/table_mesh.hpp"
 #include "sim/physics.hpp"
 #include "sim/sensor.hpp"
 

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -171,6 +172,14 @@ void validate_detections(std::vector<Detection>& detections, int width, int heig
         fail(SRP_E_NOT_FOUND, field(what, i, "label") + ": object id " + std::to_string(id) + " is not in the catalog");
     }
   }
+}
+
+double box_iou(const Box& a, const Box& b) {
+  const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
+  const int x1 = std::min(a.x + a.w, b.x + b.w), y1 = std::min(a.y + a.h, b.y + b.h);
+  if (x1 <= x0 || y1 <= y0 || a.w <= 0 || a.h <= 0 || b.w <= 0 || b.h <= 0) return 0;
+  const double inter = double(x1 - x0) * double(y1 - y0);
+  return inter / (double(a.w) * a.h + double(b.w) * b.h - inter);
 }
 
 }  // namespace srp

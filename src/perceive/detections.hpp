@@ -29,6 +29,9 @@ struct Box {
   int x = 0, y = 0, w = 0, h = 0;  // pixels; [x, x + w) x [y, y + h)
 };
 
+// Intersection over union of two boxes (0 when either is empty or they do not overlap).
+double box_iou(const Box& a, const Box& b);
+
 struct Detection {
   Box box;
   std::map<int, double> scores;  // catalog object id -> confidence (>= 0)

@@ -5,7 +5,8 @@
 #include "io/bop.hpp"
 #include "io/image_io.hpp"
 #include "render/cpu_rasterizer.hpp"
-#include "sim/color_render.hpp"
+#include "render/color_render.hpp"
+#include "sim/table_mesh.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -2,7 +2,7 @@
 
 Naming follows the header: srp_<noun>_<verb> is <Noun>.<verb> or a method of the handle class
 (srp_scene_load_json -> Scene.load_json, srp_scene_count -> Scene.count, srp_robot_fk -> Robot.fk),
-the verbs srp_render, srp_estimate, srp_plan and srp_execute are module functions, options structs
+the verbs srp_render, srp_estimate, srp_detect, srp_plan and srp_execute are module functions, options structs
 are ctypes Structures named <Noun>Options whose constructor calls srp_X_options_init, out-structs
 come back as namedtuple records, constants keep their SRP_* names, and every non-OK srp_status is
 raised as a subclass of SrpError carrying srp_last_error().
@@ -22,6 +22,7 @@ from ._core import check as _check
 from ._lib import lib as _lib, path as library_path
 from .catalog import Catalog, CatalogOptions, RenderOptions, render, tableware_write
 from .scene import Detection, EstimateOptions, Frame, ObjectPose, Scene, estimate
+from .detect import Detections, Detector, DetectorOptions, detect
 from .graph import SceneGraph, SceneGraphOptions
 from .plan import Domain, PlanOptions, TaskPlan, plan
 from .robot import Robot
@@ -38,6 +39,7 @@ __all__ = sorted(_constants) + [
     "ClosedError", "LibraryNotFoundError",
     "Catalog", "CatalogOptions", "RenderOptions", "render", "tableware_write",
     "Scene", "ObjectPose", "Frame", "Detection", "EstimateOptions", "estimate",
+    "Detector", "DetectorOptions", "Detections", "detect",
     "SceneGraph", "SceneGraphOptions", "Domain", "PlanOptions", "TaskPlan", "plan", "Robot",
     "Controller", "ExecuteOptions", "ExecutionReport", "SimOptions", "SimRobot", "execute",
 ]

@@ -269,3 +269,43 @@ class Options:
     def __repr__(self):
         return "srp.%s(%s)" % (type(self).__name__, ", ".join(
             "%s=%r" % (_py_name(n), _value(getattr(self, n))) for n, _ in self._fields_))
+
+
+def progress_options(options, options_cls, progress, what):
+    """options (a copy, or options_cls() for None) with a progress trampoline installed that calls
+    progress(fraction) -> truthy to cancel. Returns (options, keepalive, errors): an exception
+    raised by the callback is caught (it must not cross into C), cancels, and is appended to
+    errors for raise_progress_error. progress None: (options, None, [])."""
+    errors = []
+    if progress is None:
+        return options, None, errors
+    if not callable(progress):
+        raise bad("%s: progress must be callable" % what)
+    opts = options_cls.from_buffer_copy(options) if options is not None else options_cls()
+
+    def trampoline(p, user):
+        try:
+            return 1 if progress(p.contents.fraction) else 0
+        except BaseException as e:  # never into C: cancel, re-raise afterwards
+            errors.append(e)
+            return 1
+
+    cb = _ffi.srp_progress_fn(trampoline)
+    opts.progress = cb
+    opts.progress_user = None
+    return opts, cb, errors
+
+
+def check_progress(status, errors, out, destroy):
+    """check(status), but a progress callback's exception wins: the call's result (out, when it
+    succeeded anyway) is destroyed with destroy and the exception re-raised."""
+    from ._errors import CancelledError
+    if errors:
+        if status == _ffi.SRP_OK:
+            destroy(out)
+        try:
+            check(status)
+        except CancelledError as cancelled:
+            raise errors[0] from cancelled
+        raise errors[0]
+    check(status)

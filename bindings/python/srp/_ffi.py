@@ -105,6 +105,14 @@ class srp_scene(Structure):
     """Opaque."""
 
 
+class srp_detector(Structure):
+    """Opaque."""
+
+
+class srp_detections(Structure):
+    """Opaque."""
+
+
 class srp_scene_graph(Structure):
     """Opaque."""
 
@@ -287,6 +295,18 @@ class srp_estimate_info(Structure):
                 ("filters_run", c_int32), ("timed_out", c_int32), ("seconds", c_double)]
 
 
+class srp_detector_options(Structure):
+    _fields_ = [("struct_size", c_uint32), ("view_points", c_int32), ("in_plane_steps", c_int32),
+                ("min_distance", c_double), ("max_distance", c_double), ("num_distances", c_int32),
+                ("match_threshold", c_double), ("nms_iou", c_double), ("max_detections", c_int32),
+                ("threads", c_int32), ("progress", srp_progress_fn), ("progress_user", c_void_p)]
+
+
+class srp_detector_info(Structure):
+    _fields_ = [("struct_size", c_uint32), ("num_classes", c_int32), ("num_templates", c_int32),
+                ("from_cache", c_int32), ("build_seconds", c_double)]
+
+
 class srp_execution_step(Structure):
     _fields_ = [("struct_size", c_uint32), ("index", c_int32), ("action", c_char_p),
                 ("success", c_int32), ("message", c_char_p), ("observed", c_char_p),
@@ -410,6 +430,17 @@ FUNCTIONS = [
                                   P(srp_estimate_options), P(P(srp_scene))]),
     ("srp_scene_estimate_info", srp_status, [P(srp_scene), P(srp_estimate_info)]),
     ("srp_scene_hypothesis_log_likelihood", srp_status, [P(srp_scene), c_int32, P(c_double)]),
+    # the built-in detector
+    ("srp_detector_options_init", None, [P(srp_detector_options)]),
+    ("srp_detector_create_linemod", srp_status, [P(srp_catalog), P(srp_intrinsics),
+                                                 P(srp_detector_options), c_char_p,
+                                                 P(P(srp_detector))]),
+    ("srp_detector_destroy", None, [P(srp_detector)]),
+    ("srp_detector_get_info", srp_status, [P(srp_detector), P(srp_detector_info)]),
+    ("srp_detect", srp_status, [P(srp_detector), P(srp_catalog), P(srp_frame),
+                                P(P(srp_detections))]),
+    ("srp_detections_get", srp_status, [P(srp_detections), P(P(srp_detection)), P(c_size_t)]),
+    ("srp_detections_destroy", None, [P(srp_detections)]),
     # execution
     ("srp_controller_init", None, [P(srp_controller)]),
     ("srp_execute_options_init", None, [P(srp_execute_options)]),

@@ -5,9 +5,9 @@ import ctypes
 import numpy as np
 
 from . import _ffi
-from ._core import (Handle, Options, bad, check, get_count, get_string, handle_arg, image_in,
-                    intrinsics_in, path_arg, pose_in, pose_out, sized, to_record)
-from ._errors import CancelledError
+from ._core import (Handle, Options, bad, check, check_progress, get_count, get_string, handle_arg,
+                    image_in, intrinsics_in, path_arg, pose_in, pose_out, progress_options, sized,
+                    to_record)
 from ._lib import lib
 from .catalog import Catalog
 
@@ -195,36 +195,11 @@ def estimate(catalog, frame, detections, num_objects, options=None, progress=Non
     if options is not None and not isinstance(options, EstimateOptions):
         raise bad("estimate: options must be srp.EstimateOptions")
     arr, n, keep = _detections(detections)
-    errors = []
-    cb = None
-    if progress is not None:
-        if not callable(progress):
-            raise bad("estimate: progress must be callable")
-        opts = EstimateOptions.from_buffer_copy(options) if options is not None else EstimateOptions()
-
-        def trampoline(p, user):
-            try:
-                return 1 if progress(p.contents.fraction) else 0
-            except BaseException as e:  # never let it cross into C: cancel, re-raise below
-                errors.append(e)
-                return 1
-
-        cb = _ffi.srp_progress_fn(trampoline)
-        opts.progress = cb
-        opts.progress_user = None
-        options = opts
+    options, cb, errors = progress_options(options, EstimateOptions, progress, "estimate")
     out = Scene._out()
     cat = handle_arg(catalog, Catalog, "estimate: catalog")
     status = lib().srp_estimate(cat, ctypes.byref(frame.struct), arr, n, int(num_objects),
                                 options, ctypes.byref(out))
     del keep, cb
-    if errors:
-        if status == _ffi.SRP_OK:  # the call finished anyway: drop its result, raise the error
-            lib().srp_scene_destroy(out)
-        try:
-            check(status)
-        except CancelledError as cancelled:
-            raise errors[0] from cancelled
-        raise errors[0]
-    check(status)
+    check_progress(status, errors, out, lib().srp_scene_destroy)
     return Scene._adopt(out)

@@ -124,7 +124,9 @@ opaque!(
     srp_task_plan,
     srp_robot,
     srp_execution_report,
-    srp_sim_robot
+    srp_sim_robot,
+    srp_detector,
+    srp_detections
 );
 
 // ---- Structs: fields exactly as in the header ---------------------------------------------------
@@ -277,6 +279,16 @@ c_structs! {
     pub struct srp_estimate_info {
         pub struct_size: u32, pub num_hypotheses: i32, pub best_hypothesis: i32,
         pub num_candidates: i32, pub filters_run: i32, pub timed_out: i32, pub seconds: f64,
+    }
+    pub struct srp_detector_options {
+        pub struct_size: u32, pub view_points: i32, pub in_plane_steps: i32,
+        pub min_distance: f64, pub max_distance: f64, pub num_distances: i32,
+        pub match_threshold: f64, pub nms_iou: f64, pub max_detections: i32, pub threads: i32,
+        pub progress: srp_progress_fn, pub progress_user: *mut c_void,
+    }
+    pub struct srp_detector_info {
+        pub struct_size: u32, pub num_classes: i32, pub num_templates: i32, pub from_cache: i32,
+        pub build_seconds: f64,
     }
     pub struct srp_execution_step {
         pub struct_size: u32,
@@ -517,6 +529,29 @@ extern "C" {
     ) -> srp_status;
     pub fn srp_scene_estimate_info(scene: *const srp_scene, out: *mut srp_estimate_info) -> srp_status;
     pub fn srp_scene_hypothesis_log_likelihood(scene: *const srp_scene, index: i32, out: *mut f64) -> srp_status;
+
+    pub fn srp_detector_options_init(options: *mut srp_detector_options);
+    pub fn srp_detector_create_linemod(
+        catalog: *const srp_catalog,
+        intrinsics: *const srp_intrinsics,
+        options: *const srp_detector_options,
+        cache_path: *const c_char,
+        out: *mut *mut srp_detector,
+    ) -> srp_status;
+    pub fn srp_detector_destroy(detector: *mut srp_detector);
+    pub fn srp_detector_get_info(detector: *const srp_detector, out: *mut srp_detector_info) -> srp_status;
+    pub fn srp_detect(
+        detector: *const srp_detector,
+        catalog: *const srp_catalog,
+        frame: *const srp_frame,
+        out: *mut *mut srp_detections,
+    ) -> srp_status;
+    pub fn srp_detections_get(
+        detections: *const srp_detections,
+        out_array: *mut *const srp_detection,
+        out_count: *mut usize,
+    ) -> srp_status;
+    pub fn srp_detections_destroy(detections: *mut srp_detections);
 
     pub fn srp_controller_init(controller: *mut srp_controller);
     pub fn srp_execute_options_init(options: *mut srp_execute_options);

@@ -2,7 +2,7 @@
 //!
 //! The mapping is mechanical so that a new header function is a small edit: `srp_<noun>_<verb>`
 //! becomes a method of the handle type `<Noun>` (`srp_scene_count` -> `Scene::count`), the verbs
-//! `srp_render`, `srp_estimate`, `srp_plan` and `srp_execute` are free functions, options structs are
+//! `srp_render`, `srp_estimate`, `srp_detect`, `srp_plan` and `srp_execute` are free functions, options structs are
 //! `<Noun>Options` wrappers whose `Default` calls `srp_X_options_init` (fields through `Deref`),
 //! and every non-OK status is an [`Error`] with its [`ErrorKind`] family and srp_last_error().
 //! Handles free themselves on `Drop`. Immutable handles (Catalog, SceneGraph, Domain, TaskPlan,
@@ -33,6 +33,7 @@ macro_rules! util_deref {
 pub(crate) use util_deref;
 
 mod catalog;
+mod detect;
 mod error;
 mod execute;
 mod graph;
@@ -45,6 +46,7 @@ pub use catalog::{
     output_size, render, render_into, tableware_write, Catalog, CatalogOptions, ObjectInfo, Placement, Render,
     RenderOptions, RenderTarget,
 };
+pub use detect::{detect, Detections, Detector, DetectorInfo, DetectorOptions};
 pub use error::{Error, ErrorKind, Result};
 pub use execute::{
     execute, Controller, ExecuteOptions, ExecutionReport, ExecutionStep, ExecutionSummary, Reporting, SimOptions,

@@ -218,13 +218,14 @@ impl Default for EstimateOptions {
 }
 crate::util_deref!(EstimateOptions, sys::srp_estimate_options);
 
-struct Progress<'f> {
-    f: &'f mut dyn FnMut(f64) -> bool,
-    panic: Option<Box<dyn Any + Send>>,
+/// The context behind `progress_trampoline`: the caller's closure and a panic caught in it.
+pub(crate) struct Progress<'f> {
+    pub(crate) f: &'f mut dyn FnMut(f64) -> bool,
+    pub(crate) panic: Option<Box<dyn Any + Send>>,
 }
 
-unsafe extern "C" fn progress_trampoline(p: *const sys::srp_progress, user: *mut c_void) -> c_int {
-    // SAFETY: user is the &mut Progress that estimate() passed, alive for the call.
+pub(crate) unsafe extern "C" fn progress_trampoline(p: *const sys::srp_progress, user: *mut c_void) -> c_int {
+    // SAFETY: user is the &mut Progress the caller passed, alive for the call.
     let ctx = &mut *(user as *mut Progress<'_>);
     if ctx.panic.is_some() || p.is_null() {
         return 1;

@@ -201,6 +201,55 @@ fn estimate_small() {
 }
 
 #[test]
+fn linemod_detect_into_estimate() {
+    let (k, t, r, _det, truth) = box_world();
+    let frame = srp::Frame::new(k, r.width, r.height, srp::Depth::F32(&r.depth)).unwrap().with_camera_from_table(t);
+    let d = (0..3).map(|i| truth.p[i].powi(2)).sum::<f64>().sqrt();
+    let mut o = srp::DetectorOptions::default();
+    o.view_points = 12;
+    o.in_plane_steps = 1;
+    o.num_distances = 1;
+    o.min_distance = d;
+    o.max_distance = d;
+    o.match_threshold = 60.0;
+    o.threads = 1;
+    let cache = work("linemod.yml.gz");
+    let _ = std::fs::remove_file(&cache);
+    let mut calls = 0;
+    let mut progress = |_: f64| {
+        calls += 1;
+        false
+    };
+    let det = srp::Detector::create_linemod(catalog(), &k, Some(&o), Some(&cache), Some(&mut progress)).unwrap();
+    assert!(calls > 0);
+    let info = det.info().unwrap();
+    assert!(info.num_templates > 0 && info.from_cache == 0);
+    let found = srp::detect(&det, catalog(), &frame).unwrap().get().unwrap();
+    for f in &found {
+        assert!(f.width > 0.0 && !f.class_scores.is_empty());
+    }
+    let again = srp::Detector::create_linemod(catalog(), &k, Some(&o), Some(&cache), None).unwrap();
+    assert_eq!(again.info().unwrap().from_cache, 1);
+    assert_eq!(srp::detect(&again, catalog(), &frame).unwrap().get().unwrap(), found);
+    if !found.is_empty() {
+        let mut e = srp::EstimateOptions::default();
+        e.mode = sys::SRP_MODE_3DOF;
+        e.particles = 20;
+        e.iterations = 10;
+        assert_eq!(srp::estimate(catalog(), &frame, &found, 1, Some(&e), None).unwrap().count().unwrap(), 1);
+    }
+    // Errors: options out of range, a frame of another camera.
+    o.view_points = 0;
+    let e = srp::Detector::create_linemod(catalog(), &k, Some(&o), None, None).unwrap_err();
+    assert!(e.kind == ErrorKind::InvalidArg && e.message.contains("view_points"), "{e}");
+    let small = [0f32; 64 * 48];
+    let k2 = srp::Intrinsics { width: 64, height: 48, ..k };
+    let f2 = srp::Frame::new(k2, 64, 48, srp::Depth::F32(&small)).unwrap();
+    let e = srp::detect(&det, catalog(), &f2).unwrap_err();
+    assert!(e.kind == ErrorKind::InvalidArg && e.message.contains("intrinsics"), "{e}");
+}
+
+#[test]
 fn graphs_and_plans() {
     let init = srp::Scene::load_json(&data().join("tray_init.json")).unwrap();
     let goal = srp::Scene::load_json(&data().join("tray_goal.json")).unwrap();

@@ -1,0 +1,87 @@
+"""The built-in LINEMOD detector: srp_detector_* and srp_detect (its detections feed estimate())."""
+import ctypes
+
+from . import _ffi
+from ._core import (Handle, Options, bad, check, check_progress, handle_arg, intrinsics_in, path_arg,
+                    progress_options, sized, to_record)
+from ._lib import lib
+from .catalog import Catalog
+from .scene import Detection, Frame
+
+
+class DetectorOptions(Options, _ffi.srp_detector_options):
+    """srp_detector_options, filled by srp_detector_options_init. Fields: view_points,
+    in_plane_steps, min_distance, max_distance, num_distances (template views), match_threshold,
+    nms_iou, max_detections, threads. Pass a progress callable to Detector.create_linemod rather
+    than setting progress/progress_user."""
+    _init = "srp_detector_options_init"
+
+
+class Detector(Handle):
+    """srp_detector: LINEMOD templates rendered from a catalog's meshes. One thread at a time."""
+
+    _ctype = _ffi.srp_detector
+    _destroy = "srp_detector_destroy"
+
+    @classmethod
+    def create_linemod(cls, catalog, intrinsics, options=None, cache_path=None, progress=None):
+        """srp_detector_create_linemod: builds the templates for this camera, or loads them from
+        cache_path (written there when the file does not exist). progress: optional
+        callable(fraction) -> truthy to cancel; an exception in it cancels and is re-raised."""
+        if options is not None and not isinstance(options, DetectorOptions):
+            raise bad("Detector.create_linemod: options must be srp.DetectorOptions")
+        options, cb, errors = progress_options(options, DetectorOptions, progress,
+                                               "Detector.create_linemod")
+        cat = handle_arg(catalog, Catalog, "Detector.create_linemod: catalog")
+        k = intrinsics_in(intrinsics, "Detector.create_linemod: intrinsics")
+        out = cls._out()
+        status = lib().srp_detector_create_linemod(cat, ctypes.byref(k), options,
+                                                   path_arg(cache_path), ctypes.byref(out))
+        del cb
+        check_progress(status, errors, out, lib().srp_detector_destroy)
+        return cls._adopt(out)
+
+    def info(self):
+        """srp_detector_get_info as a DetectorInfo record."""
+        info = sized(_ffi.srp_detector_info)
+        check(lib().srp_detector_get_info(self._handle, ctypes.byref(info)))
+        return to_record(info, "DetectorInfo")
+
+
+class Detections(Handle):
+    """srp_detections: what srp_detect found. Iterable of srp.Detection (with class_ids and
+    class_scores copied out), so it can be passed to estimate() as it is."""
+
+    _ctype = _ffi.srp_detections
+    _destroy = "srp_detections_destroy"
+
+    def get(self):
+        """srp_detections_get as a list of srp.Detection."""
+        arr = ctypes.POINTER(_ffi.srp_detection)()
+        n = ctypes.c_size_t()
+        check(lib().srp_detections_get(self._handle, ctypes.byref(arr), ctypes.byref(n)))
+        out = []
+        for i in range(n.value):
+            d = arr[i]
+            out.append(Detection(d.x, d.y, d.width, d.height, d.label, d.score,
+                                 [d.class_ids[k] for k in range(d.num_scores)],
+                                 [d.class_scores[k] for k in range(d.num_scores)]))
+        return out
+
+    def __len__(self):
+        return len(self.get())
+
+    def __iter__(self):
+        return iter(self.get())
+
+
+def detect(detector, catalog, frame):
+    """srp_detect: the catalog's objects found in frame (colour + depth, or depth alone when the
+    frame has no colour) by a detector made for this catalog."""
+    det = handle_arg(detector, Detector, "detect: detector")
+    cat = handle_arg(catalog, Catalog, "detect: catalog")
+    if not isinstance(frame, Frame):
+        raise bad("detect: frame must be srp.Frame")
+    out = Detections._out()
+    check(lib().srp_detect(det, cat, ctypes.byref(frame.struct), ctypes.byref(out)))
+    return Detections._adopt(out)

@@ -1,0 +1,56 @@
+#include "cli/detector_args.hpp"
+
+#include "cli/estimate_args.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+namespace srp::cli {
+
+std::set<std::string> detector_option_names() {
+  return {"detector", "detector-cache", "detector-views", "detector-rolls", "detector-distances", "match-threshold",
+          "max-detections"};
+}
+
+bool wants_linemod(const Args& args) {
+  if (!args.has("detector")) return false;
+  if (args.get("detector") != "linemod")
+    fail(SRP_E_INVALID_ARG, "--detector must be linemod (the built-in detector), got '" + args.get("detector") + "'");
+  return true;
+}
+
+LinemodOptions linemod_options_from_args(const Args& args) {
+  LinemodOptions o;
+  o.views.view_points = args.get_int("detector-views", o.views.view_points);
+  o.views.in_plane_steps = args.get_int("detector-rolls", o.views.in_plane_steps);
+  if (args.has("detector-distances")) {
+    const std::string v = args.get("detector-distances");
+    double lo = 0, hi = 0;
+    int n = 0;
+    char tail = 0;
+    if (std::sscanf(v.c_str(), "%lf:%lf:%d%c", &lo, &hi, &n, &tail) != 3)
+      fail(SRP_E_INVALID_ARG, "--detector-distances expects MIN:MAX:N (metres, count), got '" + v + "'");
+    o.views.min_distance = lo, o.views.max_distance = hi, o.views.num_distances = n;
+  }
+  o.match_threshold = args.get_double("match-threshold", o.match_threshold);
+  o.max_detections = args.get_int("max-detections", o.max_detections);
+  o.threads = args.get_int("threads", o.threads);
+  check_linemod_options(o, "--detector options: ");
+  return o;
+}
+
+LinemodDetector make_linemod_detector(const Args& args, const Catalog& catalog, const Camera& camera) {
+  const LinemodOptions options = linemod_options_from_args(args);
+  const std::string cache = args.get("detector-cache");
+  bool from_cache = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  LinemodDetector d =
+      LinemodDetector::load_or_build(cache, catalog, camera, options, terminal_progress("LINEMOD templates"), &from_cache);
+  end_terminal_progress();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("linemod: %d templates of %d objects %s in %.1f s%s%s\n", d.num_templates(), d.num_classes(),
+              from_cache ? "loaded" : "built", s, cache.empty() ? "" : from_cache ? " from " : " -> ", cache.c_str());
+  return d;
+}
+
+}  // namespace srp::cli

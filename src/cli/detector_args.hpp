@@ -1,0 +1,24 @@
+// Flags shared by `srp estimate` and `srp bench` for the built-in detector (detector_args.cpp):
+//   --detector linemod          detect with LINEMOD templates rendered from the catalog's meshes
+//   --detector-cache FILE       load the templates from FILE, or build them and write FILE
+//   --detector-views V          viewpoints on the sphere (30)      --detector-rolls R   in-plane rolls (8)
+//   --detector-distances MIN:MAX:N  template distances in metres (0.7:1.3:2)
+//   --match-threshold P         LINEMOD similarity in percent (80) --max-detections K  (10)
+#pragma once
+
+#include "cli/args.hpp"
+#include "perceive/linemod_detector.hpp"
+
+#include <set>
+#include <string>
+
+namespace srp::cli {
+
+std::set<std::string> detector_option_names();
+// True when --detector is given (it must say linemod).
+bool wants_linemod(const Args& args);
+LinemodOptions linemod_options_from_args(const Args& args);
+// Loads or builds the detector as --detector-cache says and prints one line about it.
+LinemodDetector make_linemod_detector(const Args& args, const Catalog& catalog, const Camera& camera);
+
+}  // namespace srp::cli
