@@ -708,8 +708,9 @@ typedef struct srp_detector_options {
   /* Template views (they change the templates; a cache built with others is rejected):
    * view_points directions on the whole sphere around each object (Fibonacci spiral) x
    * in_plane_steps rolls about the optical axis (360 / steps degrees apart) x num_distances
-   * distances spaced geometrically over [min_distance, max_distance] metres. Defaults 30 x 8 x 2
-   * over [0.7, 1.3] (480 views per object); a fuller set is e.g. 80 x 12 x 3 over [0.6, 1.6]. */
+   * distances spaced geometrically over [min_distance, max_distance] metres. Defaults 30 x 8 x 3
+   * over [0.6, 1.6] (720 views per object, 45 degree rolls: a fast set); a fuller one is e.g.
+   * 80 x 16 x 4. */
   int32_t view_points;       /* 1..10000 */
   int32_t in_plane_steps;    /* 1..360 */
   double min_distance, max_distance; /* 0.05 <= min <= max <= 20 */

@@ -2,7 +2,7 @@
 //   --detector linemod          detect with LINEMOD templates rendered from the catalog's meshes
 //   --detector-cache FILE       load the templates from FILE, or build them and write FILE
 //   --detector-views V          viewpoints on the sphere (30)      --detector-rolls R   in-plane rolls (8)
-//   --detector-distances MIN:MAX:N  template distances in metres (0.7:1.3:2)
+//   --detector-distances MIN:MAX:N  template distances in metres (0.6:1.6:3)
 //   --match-threshold P         LINEMOD similarity in percent (80) --max-detections K  (10)
 #pragma once
 

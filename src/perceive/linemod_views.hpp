@@ -26,8 +26,8 @@ struct ObjectModel;
 struct ViewSampling {
   int view_points = 30;
   int in_plane_steps = 8;
-  double min_distance = 0.7, max_distance = 1.3;  // metres
-  int num_distances = 2;
+  double min_distance = 0.6, max_distance = 1.6;  // metres
+  int num_distances = 3;
 };
 
 // camera_from_object rotations and distances of every view, in a fixed order (distance, then
