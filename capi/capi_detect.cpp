@@ -33,14 +33,7 @@ srp::LinemodOptions detector_options_from_c(const srp_detector_options* in, std:
   out.max_detections = o.max_detections;
   out.threads = o.threads;
   srp::check_linemod_options(out, "options->");
-  if (o.progress) {
-    const srp_progress_fn fn = o.progress;
-    void* user = o.progress_user;
-    progress = [fn, user](double fraction) {
-      srp_progress p{sizeof(srp_progress), fraction};
-      return fn(&p, user) == 0;
-    };
-  }
+  progress = srp::capi::progress_from_c(o.progress, o.progress_user);
   return out;
 }
 

@@ -81,14 +81,7 @@ srp::EstimateOptions estimate_options_from_c(const srp_estimate_options* in) {
   out.time_budget_s = o.time_budget_s;
   out.timeout_returns_best = o.timeout_returns_best == 1;
   out.max_hypotheses = uint64_t(o.max_hypotheses);
-  if (o.progress) {
-    const srp_progress_fn fn = o.progress;
-    void* user = o.progress_user;
-    out.progress = [fn, user](double fraction) {
-      srp_progress p{sizeof(srp_progress), fraction};
-      return fn(&p, user) == 0;
-    };
-  }
+  out.progress = srp::capi::progress_from_c(o.progress, o.progress_user);
   return out;
 }
 

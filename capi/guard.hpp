@@ -78,7 +78,19 @@ void write_versioned(T* out, const T& value, const char* name, size_t min_size =
 
 }  // namespace srp::capi
 
+#include <functional>
+
 namespace srp::capi {
+// A C progress callback as the library's progress function (fraction -> false = cancel); empty
+// when fn is NULL.
+inline std::function<bool(double)> progress_from_c(srp_progress_fn fn, void* user) {
+  if (!fn) return {};
+  return [fn, user](double fraction) {
+    srp_progress p{sizeof(srp_progress), fraction};
+    return fn(&p, user) == 0;
+  };
+}
+
 // Copies text (with its NUL) into a caller buffer: the (buf, capacity, &needed) convention.
 // SRP_E_BUFFER_TOO_SMALL when capacity is short; `what` names the result in the message.
 void copy_out_string(const std::string& text, char* buf, size_t capacity, size_t* needed, const char* what);
