@@ -19,11 +19,8 @@ int cmd_gen(int argc, char** argv) {
   if (args.has("scenes")) spec = sim::with_scene_count(spec, args.get_int("scenes", spec.scenes));
   spec.images_per_scene = args.get_int("images", 1);
   auto get_double = [&](const char* name, double fallback) {
-    if (!args.has(name)) return fallback;
-    const std::string v = args.get(name);
-    char* end = nullptr;
-    const double d = std::strtod(v.c_str(), &end);
-    if (v.empty() || *end || !(d >= 0)) fail(SRP_E_INVALID_ARG, std::string("--") + name + " expects a number >= 0, got '" + v + "'");
+    const double d = args.get_double(name, fallback);
+    if (!(d >= 0)) fail(SRP_E_INVALID_ARG, std::string("--") + name + " expects a number >= 0, got '" + args.get(name) + "'");
     return d;
   };
   spec.detections.jitter = get_double("det-jitter", 0.0);
