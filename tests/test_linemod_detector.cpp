@@ -9,6 +9,8 @@
 #include "sim/table_mesh.hpp"
 #include "support/test_support.hpp"
 
+#include "support/perceive_fixtures.hpp"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -18,22 +20,10 @@
 namespace srp {
 namespace {
 
-constexpr double kDeg = 3.14159265358979 / 180.0;
+using test::kDeg;
 
-Camera test_camera() {
-  Camera c;
-  c.fx = c.fy = 575;
-  c.cx = 319.5;
-  c.cy = 239.5;
-  c.width = 640;
-  c.height = 480;
-  return c;
-}
-
-const Catalog& tableware() {
-  static const Catalog c = make_tableware();
-  return c;
-}
+Camera test_camera() { return test::vga_camera(); }
+const Catalog& tableware() { return test::tableware_catalog(); }
 
 // A small view set for tests: the objects stand upright and the camera looks down at about 50
 // degrees from 0.8 m, which an 80-point sphere with no rolls covers to about 13 degrees.

@@ -5,6 +5,8 @@
 #include "perceive/estimator.hpp"
 #include "perceive/synthetic_scene.hpp"
 
+#include "support/perceive_fixtures.hpp"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -14,28 +16,16 @@
 namespace srp {
 namespace {
 
-constexpr double kDeg = 3.14159265358979 / 180.0;
+using test::kDeg;
 
-Camera test_camera() {
-  Camera c;
-  c.fx = c.fy = 575;
-  c.cx = 319.5;
-  c.cy = 239.5;
-  c.width = 640;
-  c.height = 480;
-  return c;
-}
+Camera test_camera() { return test::vga_camera(); }
+const Catalog& tableware() { return test::tableware_catalog(); }
 
 SceneObject on_table(int id, double x, double y, double yaw_deg) {
   SceneObject o;
   o.object_id = id;
   o.camera_from_object = Eigen::Translation3d(x, y, 0) * Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ());
   return o;
-}
-
-const Catalog& tableware() {
-  static const Catalog c = make_tableware();
-  return c;
 }
 
 EstimateOptions small_budget() {

@@ -1,12 +1,11 @@
 //! The built-in LINEMOD detector (srp_detector_*, srp_detect); its detections feed [`crate::estimate`].
-use std::ffi::c_void;
 use std::panic::resume_unwind;
 use std::path::Path;
 use std::ptr;
 
 use crate::catalog::Catalog;
 use crate::error::{check, Result};
-use crate::scene::{progress_trampoline, Detection, Frame, Progress};
+use crate::scene::{with_progress, Detection, Frame};
 use crate::sys;
 use crate::util::{handle, path};
 use crate::Intrinsics;
@@ -55,28 +54,27 @@ impl Detector {
     ) -> Result<Detector> {
         let cache = cache.map(path).transpose()?;
         let mut opts = options.copied().unwrap_or_default().0;
-        let mut ctx = progress.map(|f| Progress { f, panic: None });
-        if let Some(c) = ctx.as_mut() {
-            opts.progress = Some(progress_trampoline);
-            opts.progress_user = c as *mut Progress<'_> as *mut c_void;
-        }
         let mut out = ptr::null_mut();
-        // SAFETY: all pointers are valid for the call; ctx outlives it.
-        let status = unsafe {
-            sys::srp_detector_create_linemod(
-                catalog.as_ptr(),
-                intrinsics,
-                &opts,
-                cache.as_ref().map_or(ptr::null(), |c| c.as_ptr()),
-                &mut out,
-            )
-        };
-        if let Some(payload) = ctx.and_then(|c| c.panic) {
+        let status = with_progress(progress, |f, user| {
+            opts.progress = f;
+            opts.progress_user = user;
+            // SAFETY: all pointers are valid for the call.
+            unsafe {
+                sys::srp_detector_create_linemod(
+                    catalog.as_ptr(),
+                    intrinsics,
+                    &opts,
+                    cache.as_ref().map_or(ptr::null(), |c| c.as_ptr()),
+                    &mut out,
+                )
+            }
+        });
+        let status = status.unwrap_or_else(|payload| {
             if !out.is_null() {
                 unsafe { sys::srp_detector_destroy(out) };
             }
-            resume_unwind(payload);
-        }
+            resume_unwind(payload)
+        });
         check(status)?;
         Detector::from_out(out)
     }

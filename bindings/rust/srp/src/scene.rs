@@ -218,13 +218,32 @@ impl Default for EstimateOptions {
 }
 crate::util_deref!(EstimateOptions, sys::srp_estimate_options);
 
-/// The context behind `progress_trampoline`: the caller's closure and a panic caught in it.
-pub(crate) struct Progress<'f> {
-    pub(crate) f: &'f mut dyn FnMut(f64) -> bool,
-    pub(crate) panic: Option<Box<dyn Any + Send>>,
+/// Runs `call(progress_fn, user)` with `progress` (when given) installed as an srp_progress_fn;
+/// Err(payload) when the closure panicked (the call was cancelled and the panic is to be resumed
+/// once the caller has freed what the call made).
+pub(crate) fn with_progress(
+    progress: Option<&mut dyn FnMut(f64) -> bool>,
+    call: impl FnOnce(sys::srp_progress_fn, *mut c_void) -> sys::srp_status,
+) -> std::result::Result<sys::srp_status, Box<dyn Any + Send>> {
+    let mut ctx = progress.map(|f| Progress { f, panic: None });
+    let status = match ctx.as_mut() {
+        // SAFETY (of the trampoline's use of user): ctx outlives the call.
+        Some(c) => call(Some(progress_trampoline), c as *mut Progress<'_> as *mut c_void),
+        None => call(None, ptr::null_mut()),
+    };
+    match ctx.and_then(|c| c.panic) {
+        Some(payload) => Err(payload),
+        None => Ok(status),
+    }
 }
 
-pub(crate) unsafe extern "C" fn progress_trampoline(p: *const sys::srp_progress, user: *mut c_void) -> c_int {
+/// The context behind `progress_trampoline`: the caller's closure and a panic caught in it.
+struct Progress<'f> {
+    f: &'f mut dyn FnMut(f64) -> bool,
+    panic: Option<Box<dyn Any + Send>>,
+}
+
+unsafe extern "C" fn progress_trampoline(p: *const sys::srp_progress, user: *mut c_void) -> c_int {
     // SAFETY: user is the &mut Progress the caller passed, alive for the call.
     let ctx = &mut *(user as *mut Progress<'_>);
     if ctx.panic.is_some() || p.is_null() {
@@ -278,22 +297,21 @@ pub fn estimate(
         }
     }
     let mut opts = options.copied().unwrap_or_default().0;
-    let mut ctx = progress.map(|f| Progress { f, panic: None });
-    if let Some(c) = ctx.as_mut() {
-        opts.progress = Some(progress_trampoline);
-        opts.progress_user = c as *mut Progress<'_> as *mut c_void;
-    }
     let mut out = ptr::null_mut();
-    // SAFETY: all pointers are valid for the call; ctx outlives it.
-    let status = unsafe {
-        sys::srp_estimate(catalog.as_ptr(), frame.as_raw(), raw.as_ptr(), raw.len(), num_objects, &opts, &mut out)
-    };
-    if let Some(payload) = ctx.and_then(|c| c.panic) {
+    let status = with_progress(progress, |f, user| {
+        opts.progress = f;
+        opts.progress_user = user;
+        // SAFETY: all pointers are valid for the call.
+        unsafe {
+            sys::srp_estimate(catalog.as_ptr(), frame.as_raw(), raw.as_ptr(), raw.len(), num_objects, &opts, &mut out)
+        }
+    });
+    let status = status.unwrap_or_else(|payload| {
         if !out.is_null() {
             unsafe { sys::srp_scene_destroy(out) };
         }
-        resume_unwind(payload);
-    }
+        resume_unwind(payload)
+    });
     check(status)?;
     Scene::from_out(out)
 }
