@@ -131,9 +131,14 @@ int cmd_bench(int argc, char** argv) {
       camera.width = depth.width;
       camera.height = depth.height;
       std::vector<Detection> detections;
-      const int count = gt.count(im) ? int(gt[im].size()) : int(detections.size());
+      const int gt_count = gt.count(im) ? int(gt[im].size()) : 0;  // 0: unknown (no scene_gt.json)
       if (linemod) {
         if (!detector) detector = make_linemod_detector(args, catalog, camera);
+        const Camera& k = detector->camera();
+        if (k.fx != camera.fx || k.fy != camera.fy || k.cx != camera.cx || k.cy != camera.cy || k.width != camera.width ||
+            k.height != camera.height)
+          fail(SRP_E_INVALID_ARG, "scene " + std::to_string(scene_id) + " image " + std::to_string(im) +
+                                      ": its camera differs from the first image's, which the LINEMOD templates were made for");
         const fs::path rgb_path = dir / "rgb" / name;
         const RgbImage rgb = fs::exists(rgb_path) ? read_rgb_png(rgb_path.string()) : RgbImage();
         const auto t0 = std::chrono::steady_clock::now();
@@ -142,7 +147,8 @@ int cmd_bench(int argc, char** argv) {
         recall.add(detections, gt[im], info[im]);
         std::stable_sort(detections.begin(), detections.end(),
                          [](const Detection& a, const Detection& b) { return a.best_score() > b.best_score(); });
-        if (count > 0 && detections.size() > size_t(count + extra_detections)) detections.resize(size_t(count + extra_detections));
+        if (gt_count > 0 && detections.size() > size_t(gt_count + extra_detections))
+          detections.resize(size_t(gt_count + extra_detections));
       } else if (have_dets) {
         for (const auto& d : dets[im]) detections.push_back(to_detection(d.bbox, d.obj_id, d.score));
       } else {
@@ -158,6 +164,7 @@ int cmd_bench(int argc, char** argv) {
                                             g[k].obj_id, score));
         }
       }
+      const int count = gt_count > 0 ? gt_count : int(detections.size());
       EstimateOptions o = base;
       if (cam.camera_from_world) o.camera_from_table = cam.camera_from_world;
       o.progress = terminal_progress("scene " + std::to_string(scene_id) + " image " + std::to_string(im));
