@@ -5,10 +5,17 @@
 // visible boxes) and N_c (the image's GT instance count) as sim/bench_frames.hpp reads them. The
 // mode defaults to 3dof for sets whose dataset_info.json says "pose_mode": "upright", else 6dof.
 // Each result row's time is its image's seconds.
+// --detector linemod (cli/detector_args.hpp) detects instead, on rgb/ + depth (depth alone where an
+// image has no rgb/ file), with one template set for the dataset's models and the first image's
+// camera (every image must share it); DIGEST gets the N_c + E most confident boxes
+// (--extra-detections E, default 0), and the detection recall against the GT visible boxes
+// (IoU >= 0.5; the right label top-scored, or among the box's scores) is printed.
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/detector_args.hpp"
 #include "cli/estimate_args.hpp"
 #include "io/bop.hpp"
+#include "io/image_io.hpp"
 #include "model/catalog.hpp"
 #include "sim/bench_frames.hpp"
 
@@ -16,16 +23,47 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 namespace srp::cli {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// Detection recall against the GT visible boxes that `srp eval` counts as targets.
+struct LinemodRecall {
+  int targets = 0, top = 0, any = 0;
+  void add(const std::vector<Detection>& found, const std::vector<Detection>& gt_boxes) {
+    for (const Detection& g : gt_boxes) {
+      ++targets;
+      const int id = g.best_label();
+      bool is_top = false, is_any = false;
+      for (const Detection& d : found) {
+        if (box_iou(d.box, g.box) < 0.5) continue;
+        is_top = is_top || d.best_label() == id;
+        is_any = is_any || d.scores.count(id);
+      }
+      top += is_top, any += is_any;
+    }
+  }
+};
+
+}  // namespace
+
 int cmd_bench(int argc, char** argv) {
   Args args(argc, argv, 2);
   std::set<std::string> known = estimate_option_names();
-  known.insert({"out", "detections", "scenes", "images"});
+  known.insert({"out", "detections", "scenes", "images", "extra-detections"});
+  const std::set<std::string> detector_flags = detector_option_names();
+  known.insert(detector_flags.begin(), detector_flags.end());
   args.allow_only(known);
+  const bool linemod = wants_linemod(args);
+  const int extra_detections = args.get_int("extra-detections", 0);
+  if (extra_detections < 0) fail(SRP_E_INVALID_ARG, "--extra-detections must be >= 0");
+  std::optional<LinemodDetector> detector;
+  LinemodRecall recall;
+  std::vector<double> detect_seconds;
   if (args.positional().size() != 1)
     fail(SRP_E_INVALID_ARG, "usage: srp bench DATASET [--out RESULTS.csv] [--detections FILE] [--scenes N] [--images K]");
   const fs::path dataset = args.positional()[0];
@@ -43,13 +81,31 @@ int cmd_bench(int argc, char** argv) {
   std::vector<double> seconds;
   int images = 0, failures = 0;
   sim::for_each_bench_frame(dataset.string(), frames, [&](const sim::BenchFrame& f) {
+    std::vector<Detection> detections = f.detections;
+    if (linemod) {
+      if (!detector) detector = make_linemod_detector(args, catalog, f.camera);
+      const Camera& k = detector->camera();
+      if (k.fx != f.camera.fx || k.fy != f.camera.fy || k.cx != f.camera.cx || k.cy != f.camera.cy ||
+          k.width != f.camera.width || k.height != f.camera.height)
+        fail(SRP_E_INVALID_ARG, "scene " + std::to_string(f.scene_id) + " image " + std::to_string(f.im_id) +
+                                    ": its camera differs from the first image's, which the LINEMOD templates were made for");
+      const RgbImage rgb = fs::exists(f.rgb_path) ? read_rgb_png(f.rgb_path) : RgbImage();
+      const auto t0 = std::chrono::steady_clock::now();
+      detections = detector->detect(f.depth, rgb.empty() ? nullptr : &rgb);
+      detect_seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      recall.add(detections, f.gt_boxes);
+      std::stable_sort(detections.begin(), detections.end(),
+                       [](const Detection& a, const Detection& b) { return a.best_score() > b.best_score(); });
+      if (detections.size() > size_t(f.target_count + extra_detections))
+        detections.resize(size_t(f.target_count + extra_detections));
+    }
     EstimateOptions o = base;
     if (f.camera_from_table) o.camera_from_table = f.camera_from_table;
     o.progress = terminal_progress("scene " + std::to_string(f.scene_id) + " image " + std::to_string(f.im_id));
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      if (f.detections.empty() || f.target_count < 1) fail(SRP_E_NO_SOLUTION, "no detections");
-      const EstimateResult r = estimate_scene(f.depth, f.camera, catalog, f.detections, std::min(f.target_count, 64), o);
+      if (detections.empty() || f.target_count < 1) fail(SRP_E_NO_SOLUTION, "no detections");
+      const EstimateResult r = estimate_scene(f.depth, f.camera, catalog, detections, std::min(f.target_count, 64), o);
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       seconds.push_back(s);
       for (const SceneObject& obj : r.scene.objects)
@@ -68,6 +124,13 @@ int cmd_bench(int argc, char** argv) {
   std::sort(sorted.begin(), sorted.end());
   std::printf("%d images (%d without a result), %zu objects estimated, median %.2f s per image -> %s\n", images, failures,
               results.size(), sorted.empty() ? 0.0 : sorted[sorted.size() / 2], out.string().c_str());
+  if (linemod) {
+    std::sort(detect_seconds.begin(), detect_seconds.end());
+    std::printf("linemod: median %.2f s per detection; recall %d/%d with the right label top-scored, %d/%d with it "
+                "among the box's scores (GT visible boxes, IoU >= 0.5)\n",
+                detect_seconds.empty() ? 0.0 : detect_seconds[detect_seconds.size() / 2], recall.top, recall.targets,
+                recall.any, recall.targets);
+  }
   std::string subset;
   if (args.has("scenes")) subset += " --scenes " + args.get("scenes");
   if (args.has("images")) subset += " --images " + args.get("images");

@@ -81,9 +81,9 @@ void for_each_bench_frame(const std::string& dataset, const BenchFrameOptions& o
     const fs::path det_path = dir / options.detections_file;
     const bool have_dets = fs::exists(det_path);
     std::map<int, std::vector<Detection>> dets;
+    if (fs::exists(dir / "scene_gt_info.json")) info = read_scene_gt_info((dir / "scene_gt_info.json").string());
     if (have_dets) dets = read_detections_json(det_path.string());
-    else if (fs::exists(dir / "scene_gt_info.json")) info = read_scene_gt_info((dir / "scene_gt_info.json").string());
-    else fail(SRP_E_NOT_FOUND, det_path.string() + ": no detections (nor scene_gt_info.json for GT boxes)");
+    else if (info.empty()) fail(SRP_E_NOT_FOUND, det_path.string() + ": no detections (nor scene_gt_info.json for GT boxes)");
     int done = 0;
     for (const auto& [im, cam] : cameras) {
       if (done++ >= options.max_images) break;
@@ -97,10 +97,12 @@ void for_each_bench_frame(const std::string& dataset, const BenchFrameOptions& o
       frame.camera.width = frame.depth.width;
       frame.camera.height = frame.depth.height;
       frame.camera_from_table = cam.camera_from_world;
+      frame.gt_boxes = gt_box_detections(gt[im], info[im]);
+      frame.rgb_path = (dir / "rgb" / name).string();
       if (have_dets) {
         for (const auto& d : dets[im]) frame.detections.push_back(to_detection(d.bbox, d.obj_id, d.score));
       } else {
-        frame.detections = gt_box_detections(gt[im], info[im]);
+        frame.detections = frame.gt_boxes;
       }
       frame.target_count = gt.count(im) ? int(gt[im].size()) : int(frame.detections.size());
       visit(frame);

@@ -27,6 +27,10 @@ struct BenchFrame {
   std::optional<Pose> camera_from_table;
   std::vector<srp::Detection> detections;  // perceive's type (not sim::Detection)
   int target_count = 0;
+  // The GT visible boxes that `srp eval` counts as targets (empty without scene_gt_info.json), to
+  // score a detector against; and the colour image's path (the file may not exist).
+  std::vector<srp::Detection> gt_boxes;
+  std::string rgb_path;
 };
 
 struct BenchFrameOptions {
