@@ -7,6 +7,7 @@
 #include "perceive/likelihood.hpp"
 #include "perceive/synthetic_scene.hpp"
 #include "perceive/table_plane.hpp"
+#include "support/perceive_fixtures.hpp"
 #include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -124,12 +125,7 @@ TEST(PerceiveHypotheses, CountIsBinomialOrOne) {
 }
 
 TEST(PerceiveTablePlane, RecoversTheSyntheticTable) {
-  Camera cam;
-  cam.fx = cam.fy = 575;
-  cam.cx = 319.5;
-  cam.cy = 239.5;
-  cam.width = 640;
-  cam.height = 480;
+  const Camera cam = test::vga_camera();
   const Pose cft = camera_from_table_looking_down(0.9, 50);
   const Catalog cat = make_tableware();
   SceneObject bowl;
