@@ -39,6 +39,9 @@ add_test(NAME exported_symbols
 
 # ---- Hardening (README "Hardening"): the C ABI abuse suite reads the header it must cover. ----
 if(TARGET c_abuse_test)
+  file(GLOB SRP_ABUSE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/abuse/*.c)
+  target_sources(c_abuse_test PRIVATE ${SRP_ABUSE_SOURCES})
+  target_include_directories(c_abuse_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(c_abuse_test PRIVATE SRP_PUBLIC_HEADER="${CMAKE_SOURCE_DIR}/include/srp/srp.h"
                                                   SRP_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 endif()

@@ -8,7 +8,11 @@
 #include <stdio.h>
 #include <string.h>
 
+#ifdef SRP_C_CHECK_SHARED_COUNTERS
+extern int g_passed, g_failed; /* a program of several files defines them once */
+#else
 static int g_passed = 0, g_failed = 0;
+#endif
 
 #define CHECK(cond)                                                           \
   do {                                                                        \
