@@ -105,12 +105,24 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
   const Pose table_from_camera = s.camera_from_table.inverse();
   const Eigen::Vector3d table_up_cam = s.camera_from_table.linear().col(2);
 
-  auto init_particle = [&](Rng& rng) {
+  // 6-DoF start orientations: a super-Fibonacci spiral over SO(3) (Alexa, CVPR 2022) turned by one
+  // random rotation per filter, so that the first iteration's particles cover the orientations
+  // evenly (independent uniform draws leave gaps and clumps of about their own spacing).
+  const Eigen::Quaterniond spiral_turn = Rng(mix_seed(stream_key, 0x50F1B0ull)).rotation();
+  auto spiral_rotation = [&](size_t j) {
+    constexpr double kPhi = 1.4142135623730951, kPsi = 1.533751168755204288118041;  // sqrt(2); x^4 = x + 4
+    const double t = (double(j) + 0.5) / double(np);
+    const double r = std::sqrt(t), rr = std::sqrt(1.0 - t);
+    const double a = 2 * kPi * (double(j) + 0.5) / kPhi, b = 2 * kPi * (double(j) + 0.5) / kPsi;
+    const Eigen::Quaterniond q(rr * std::cos(b), r * std::sin(a), r * std::cos(a), rr * std::sin(b));  // w, x, y, z
+    return (spiral_turn * q).normalized();
+  };
+  auto init_particle = [&](Rng& rng, size_t j) {
     Particle p;
     const Eigen::Vector3d& seed = seeds[rng.below(seeds.size())];
     const double push = rng.uniform(0.0, push_max);
     if (!s.three_dof) {
-      p.q = rng.rotation();
+      p.q = spiral_rotation(j);
       const Eigen::Vector3d c = seed + seed.normalized() * push;  // box centre, pushed along the ray
       p.t = c - p.q * centre;
     } else {
@@ -198,7 +210,7 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
       FilterScratch& sc = scratch[size_t(slot)];
       for (size_t j = b; j < e; ++j) {
         Rng rng(mix_seed(it_key, j));
-        cur[j] = it == 0 ? init_particle(rng) : diffuse(parents[j], rng, sig_t, sig_r);
+        cur[j] = it == 0 ? init_particle(rng, j) : diffuse(parents[j], rng, sig_t, sig_r);
         cost[j] = particle_cost(lv, cur[j], sc);
       }
     });

@@ -2,6 +2,9 @@
 // Filtering for Pose Estimation"): one object of a hypothesis, the objects before it fixed and
 // rendered once as a background depth.
 //
+// Start: positions from the observed points in the box (pushed back along their rays by up to half
+// the object's size); 6-DoF orientations from a super-Fibonacci spiral over SO(3) turned by one
+// random rotation (even cover, still uniform in distribution), 3-DoF ones upright with a uniform yaw.
 // Per iteration: every particle is diffused (annealed zero-mean Gaussian noise: translation per axis,
 // rotation as a random axis-angle about the object's box centre; in 3-DoF mode x, y in the table
 // plane and yaw about the table normal), rendered in the detection's region of interest over the
