@@ -23,11 +23,17 @@ const char* kUsage =
     "      [--det-jitter F] [--det-confusion P] [--det-false-positives K]\n"
     "                                        write a synthetic BOP benchmark set: household-3dof,\n"
     "                                        clutter-6dof or tray (physically settled, Kinect noise)\n"
-    "  estimate --catalog PATH|tableware --depth D.png --camera CAMERA.json --detections DET.json\n"
-    "           --count N [--rgb R.png] [--out SCENE.json] [--overlay OUT.png] [--mode 6dof|3dof]\n"
-    "           [--particles P] [--iterations I] [--seed S] [--threads T] [--budget SECONDS]\n"
+    "  estimate --catalog PATH|tableware --depth D.png --camera CAMERA.json --count N\n"
+    "           (--detections DET.json | --detector linemod [--detector-cache FILE]\n"
+    "            [--detector-views V] [--detector-rolls R] [--detector-distances MIN:MAX:N]\n"
+    "            [--match-threshold T])\n"
+    "           [--rgb R.png] [--out SCENE.json] [--overlay OUT.png] [--detections-out DET.json]\n"
+    "           [--mode 6dof|3dof] [--particles P] [--iterations I] [--seed S] [--threads T]\n"
+    "           [--budget SECONDS] [--fine-particles P] [--roi-side PX] [--coarse-roi-side PX]\n"
+    "           [--coarse-lod K] [--coarse-fraction F]\n"
     "                                        DIGEST on one frame: poses printed, scene JSON, overlay\n"
-    "  bench DATASET [--out RESULTS.csv] [--detections FILE] [--scenes N] [--images K] [estimate opts]\n"
+    "  bench DATASET [--out RESULTS.csv] [--detections FILE | --detector linemod [detector opts]\n"
+    "        [--extra-detections E]] [--scenes N] [--images K] [estimate opts]\n"
     "                                        DIGEST over a BOP dataset; writes a BOP results CSV\n"
     "  eval DATASET RESULTS.csv [--json] [--scenes N] [--images K]\n"
     "                                        pose errors of a BOP results CSV: the (dt, dtheta) grid,\n"
@@ -53,6 +59,12 @@ int main(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   const char* cmd = argv[1];
+  // `srp COMMAND --help` (or -h) anywhere after the command: the usage, not a parse error.
+  for (int i = 2; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
   try {
     if (!std::strcmp(cmd, "version")) {
       std::printf("srp %d.%d.%d\n", SRP_VERSION_MAJOR, SRP_VERSION_MINOR, SRP_VERSION_PATCH);

@@ -119,6 +119,8 @@ def estimate(bin_dir, data, scratch, valgrind, quick):
 
 def cli(bin_dir, data, scratch):
     srp = os.path.join(bin_dir, "srp")
+    usage, _ = run([srp, "bench", "--help"], echo=False)  # a command's --help prints the usage, exit 0
+    check("--detector linemod" in usage and "--fine-particles" in usage, "srp bench --help lists the options")
     gen, scene, cam, dets, truth = household_frame(bin_dir, scratch, images=2)
     det_json = os.path.join(scratch, "detections.json")
     json.dump({"detections": [{"bbox": d["bbox"], "label": d["obj_id"], "score": d["score"]} for d in dets]},
