@@ -128,6 +128,33 @@ TEST(LinemodDetector, FindsEachObjectFromDepthAlone) {
   EXPECT_GE(s.top, 3);
 }
 
+// OpenCV 4.6's linemod crashed (SIGSEGV in orUnaligned8u) on frames whose pyramid levels are not a
+// multiple of 16 pixels wide; the detector pads them. 720 x 540 is such a frame (level 1: 360 px).
+TEST(LinemodDetector, FramesOfAnySizeAreMatchedWithoutCrashing) {
+  Camera cam = test_camera();
+  cam.width = 720;
+  cam.height = 540;
+  cam.cx = 359.5;
+  cam.cy = 269.5;
+  LinemodOptions o = test_options();
+  o.views.view_points = 30;
+  const LinemodDetector det = LinemodDetector::build(tableware(), cam, o);
+  const Pose cft = camera_from_table_looking_down(0.8, 50);
+  SceneObject can;
+  can.object_id = 6;
+  can.camera_from_object = Pose::Identity();  // table frame: at the table's centre
+  const SyntheticFrame f = render_synthetic_frame(tableware(), {can}, cam, cft, 0.001, 0.0, 3);
+  const Mesh table = sim::make_table_mesh(0.6, 0.4);
+  const RgbImage color =
+      render_color(cam, {{&table, cft}, {&tableware().find(6)->mesh, f.truth.objects[0].camera_from_object}});
+  for (const RgbImage* c : {&color, static_cast<const RgbImage*>(nullptr)}) {
+    const std::vector<Detection> dets = det.detect(f.depth, c);
+    bool found = false;
+    for (const Detection& d : dets) found = found || box_iou(d.box, f.detections[0].box) >= 0.5;
+    EXPECT_TRUE(found) << (c ? "colour + depth" : "depth alone");
+  }
+}
+
 TEST(LinemodDetector, IsDeterministic) {
   const auto a = detector().detect(scene().synthetic.depth, &scene().color);
   const auto b = detector().detect(scene().synthetic.depth, &scene().color);

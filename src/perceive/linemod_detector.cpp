@@ -61,10 +61,12 @@ std::string settings_fingerprint(const Camera& c, const ViewSampling& v) {
 }
 
 // Padding that makes every pyramid level's size a multiple of its sampling step T (cv::linemod's
-// linearisation needs it).
+// linearisation needs it) and of 16: OpenCV 4.6's orUnaligned8u decides once per call whether its
+// rows are 16-byte aligned, so a level whose width is not a multiple of 16 bytes crashes it
+// (SIGSEGV in Detector::match; opencv_contrib PR 4192). 640 x 480 needs no padding.
 int size_step(const cv::linemod::Detector& d) {
   int step = 1;
-  for (int l = 0; l < d.pyramidLevels(); ++l) step = std::lcm(step, d.getT(l) << l);
+  for (int l = 0; l < d.pyramidLevels(); ++l) step = std::lcm(step, std::lcm(d.getT(l), 16) << l);
   return step;
 }
 
