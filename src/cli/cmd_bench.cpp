@@ -82,6 +82,7 @@ int cmd_bench(int argc, char** argv) {
   int images = 0, failures = 0;
   sim::for_each_bench_frame(dataset.string(), frames, [&](const sim::BenchFrame& f) {
     std::vector<Detection> detections = f.detections;
+    int count = f.target_count;
     if (linemod) {
       if (!detector) detector = make_linemod_detector(args, catalog, f.camera);
       const Camera& k = detector->camera();
@@ -96,16 +97,17 @@ int cmd_bench(int argc, char** argv) {
       recall.add(detections, f.gt_boxes);
       std::stable_sort(detections.begin(), detections.end(),
                        [](const Detection& a, const Detection& b) { return a.best_score() > b.best_score(); });
-      if (detections.size() > size_t(f.target_count + extra_detections))
-        detections.resize(size_t(f.target_count + extra_detections));
+      if (f.target_count_from_gt && detections.size() > size_t(count + extra_detections))
+        detections.resize(size_t(count + extra_detections));
+      if (!f.target_count_from_gt) count = int(detections.size());  // N_c from LINEMOD's own boxes
     }
     EstimateOptions o = base;
     if (f.camera_from_table) o.camera_from_table = f.camera_from_table;
     o.progress = terminal_progress("scene " + std::to_string(f.scene_id) + " image " + std::to_string(f.im_id));
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      if (detections.empty() || f.target_count < 1) fail(SRP_E_NO_SOLUTION, "no detections");
-      const EstimateResult r = estimate_scene(f.depth, f.camera, catalog, detections, std::min(f.target_count, 64), o);
+      if (detections.empty() || count < 1) fail(SRP_E_NO_SOLUTION, "no detections");
+      const EstimateResult r = estimate_scene(f.depth, f.camera, catalog, detections, std::min(count, 64), o);
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       seconds.push_back(s);
       for (const SceneObject& obj : r.scene.objects)

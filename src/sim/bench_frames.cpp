@@ -104,7 +104,8 @@ void for_each_bench_frame(const std::string& dataset, const BenchFrameOptions& o
       } else {
         frame.detections = frame.gt_boxes;
       }
-      frame.target_count = gt.count(im) ? int(gt[im].size()) : int(frame.detections.size());
+      frame.target_count_from_gt = gt.count(im) > 0;
+      frame.target_count = frame.target_count_from_gt ? int(gt[im].size()) : int(frame.detections.size());
       visit(frame);
     }
   }

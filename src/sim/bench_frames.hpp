@@ -27,6 +27,7 @@ struct BenchFrame {
   std::optional<Pose> camera_from_table;
   std::vector<srp::Detection> detections;  // perceive's type (not sim::Detection)
   int target_count = 0;
+  bool target_count_from_gt = false;  // scene_gt.json gave it (else it is the detections' count)
   // The GT visible boxes that `srp eval` counts as targets (empty without scene_gt_info.json), to
   // score a detector against; and the colour image's path (the file may not exist).
   std::vector<srp::Detection> gt_boxes;
