@@ -1,9 +1,12 @@
 // DIGEST estimation benchmark: seconds per scene and accuracy (Δt ≤ 2 cm, Δθ ≤ 20°, symmetry-aware)
 // on synthetic 4-object tabletop scenes and, when ../shared/data/ycbv-dev exists, on real YCB-Video
 // frames with ground-truth visible boxes as detections; the default configuration against the
-// paper's budget (625 particles x 400 iterations at full ROI resolution and finest LOD throughout).
-// Prints one JSON document.
-//   bench_estimate [--scenes N] [--ycbv-frames N] [--paper-scenes N] [--threads T]
+// reference (reference_estimate_options: the paper's 625 particles x 400 iterations, OSMesa, the
+// whole frame rendered per particle) on the first --reference-scenes scenes; how the cost grows
+// with the objects N_c (2, 4, 6, 8) and with the candidates m at N_c = 2; the time budget.
+// Prints one JSON document. (The dataset-level grid with baselines and LINEMOD is
+// bench/run_digest_bench.py.)
+//   bench_estimate [--scenes N] [--ycbv-frames N] [--reference-scenes N] [--growth-scenes N] [--threads T]
 #include "core/error.hpp"
 #include "io/bop.hpp"
 #include "io/image_io.hpp"
@@ -70,29 +73,46 @@ void score(const Catalog& cat, const std::vector<SceneObject>& truth, const std:
   }
 }
 
-EstimateOptions paper_options(int threads) {
-  EstimateOptions o;
-  o.particles = 625;
-  o.iterations = 400;
-  o.threads = threads;
-  o.coarse_fraction = 0;  // full resolution throughout
-  o.roi_side = 128;
-  return o;
+// k objects on a grid over the table (ids cycling through bowl, mug, cup, can, box; yaw and
+// position jittered), seen from a random height and elevation: the frame, its truth and one
+// detection per visible object.
+SyntheticFrame grid_scene(const Catalog& cat, const Camera& cam, int k, uint64_t seed) {
+  Rng rng(mix_seed(2024, seed));
+  const int ids[5] = {3, 4, 5, 6, 7};
+  const int cols = k <= 4 ? 2 : (k <= 6 ? 3 : 4);
+  const double step_x = 0.18, step_y = 0.15;
+  std::vector<SceneObject> objs;
+  const size_t first = rng.below(5);
+  for (int i = 0; i < k; ++i) {
+    SceneObject o;
+    o.object_id = ids[(first + size_t(i)) % 5];
+    const double gx = (i % cols - 0.5 * (cols - 1)) * step_x, gy = (i / cols - 0.5 * ((k + cols - 1) / cols - 1)) * step_y;
+    o.camera_from_object = Eigen::Translation3d(gx + rng.uniform(-0.015, 0.015), gy + rng.uniform(-0.015, 0.015), 0) *
+                           Eigen::AngleAxisd(rng.uniform(0, 6.283), Eigen::Vector3d::UnitZ());
+    objs.push_back(o);
+  }
+  const Pose cft = camera_from_table_looking_down(rng.uniform(0.9, 1.1), rng.uniform(45, 60));
+  return render_synthetic_frame(cat, objs, cam, cft, 0.0015, 0.01, seed);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  int n_scenes = 5, n_ycbv = 3, n_paper = 1, threads = 0;
+  int n_scenes = 5, n_ycbv = 3, n_ref = 1, n_growth = 3, threads = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--scenes")) n_scenes = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--ycbv-frames")) n_ycbv = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--paper-scenes")) n_paper = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--reference-scenes")) n_ref = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--growth-scenes")) n_growth = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
   }
   json out;
   try {
-    // ---- Synthetic 4-object scenes. -------------------------------------------------------------
+    // ---- Synthetic 4-object scenes: the default and (on the first n_ref) the reference. ----------
     const Catalog cat = make_tableware();
     Camera cam;
     cam.fx = cam.fy = 575;
@@ -100,46 +120,88 @@ int main(int argc, char** argv) {
     cam.cy = 239.5;
     cam.width = 640;
     cam.height = 480;
-    const int ids[5] = {3, 4, 5, 6, 7};
-    Tally fast, paper;
+    Tally fast, reference, fast_on_subset;
     std::optional<SyntheticFrame> first_frame;
     for (int s = 0; s < n_scenes; ++s) {
-      Rng rng(mix_seed(2024, uint64_t(s)));
-      std::vector<SceneObject> objs;
-      // Four distinct objects on a 2 x 2 grid with jitter (they touch, and partly occlude).
-      const double gx[4] = {-0.09, 0.09, -0.09, 0.09}, gy[4] = {-0.07, -0.07, 0.08, 0.08};
-      std::vector<int> pool(ids, ids + 5);
-      for (int k = 0; k < 4; ++k) {
-        const size_t pick = rng.below(pool.size());
-        SceneObject o;
-        o.object_id = pool[pick];
-        pool.erase(pool.begin() + long(pick));
-        o.camera_from_object = Eigen::Translation3d(gx[k] + rng.uniform(-0.015, 0.015), gy[k] + rng.uniform(-0.015, 0.015), 0) *
-                               Eigen::AngleAxisd(rng.uniform(0, 6.283), Eigen::Vector3d::UnitZ());
-        objs.push_back(o);
-      }
-      const Pose cft = camera_from_table_looking_down(rng.uniform(0.8, 1.0), rng.uniform(40, 60));
-      const SyntheticFrame f = render_synthetic_frame(cat, objs, cam, cft, 0.0015, 0.01, uint64_t(s));
+      const SyntheticFrame f = grid_scene(cat, cam, 4, uint64_t(s));
       if (s == 0) first_frame = f;
       for (int config = 0; config < 2; ++config) {
-        if (config == 1 && s >= n_paper) break;
-        EstimateOptions o = config == 0 ? EstimateOptions{} : paper_options(threads);
+        if (config == 1 && s >= n_ref) break;
+        EstimateOptions o = config == 0 ? EstimateOptions{} : reference_estimate_options();
+        o.mode = PoseMode::SixDof;
         o.threads = threads;
         const auto t0 = std::chrono::steady_clock::now();
         const EstimateResult r = estimate_scene(f.depth, cam, cat, f.detections, int(f.detections.size()), o);
-        Tally& t = config == 0 ? fast : paper;
-        t.seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        const double secs = seconds_since(t0);
+        Tally& t = config == 0 ? fast : reference;
+        t.seconds.push_back(secs);
         score(cat, f.truth.objects, r.scene.objects, t);
+        if (config == 0 && s < n_ref) {
+          fast_on_subset.seconds.push_back(secs);
+          score(cat, f.truth.objects, r.scene.objects, fast_on_subset);
+        }
       }
     }
-    out["synthetic_4_objects"] = {fast.summary("default"), paper.summary("paper_budget_full_roi")};
+    json synth = {fast.summary("default"), fast_on_subset.summary("default_on_reference_subset")};
+    if (n_ref > 0) {
+      synth.push_back(reference.summary("reference (625 x 400, OSMesa, full frame)"));
+      const double ref_med = reference.summary("").at("median_seconds"), fast_med = fast_on_subset.summary("").at("median_seconds");
+      synth.push_back({{"speedup_default_over_reference", fast_med > 0 ? ref_med / fast_med : 0.0}});
+    }
+    out["synthetic_4_objects_6dof"] = synth;
+
+    // ---- How the cost grows: objects N_c (one candidate each) and candidates m at N_c = 2. ------
+    if (n_growth > 0) {
+      json by_objects = json::array(), by_candidates = json::array();
+      for (int k : {2, 4, 6, 8}) {
+        Tally t;
+        for (int s = 0; s < n_growth; ++s) {
+          const SyntheticFrame f = grid_scene(cat, cam, k, uint64_t(100 + s));
+          EstimateOptions o;
+          o.threads = threads;
+          const auto t0 = std::chrono::steady_clock::now();
+          const EstimateResult r = estimate_scene(f.depth, cam, cat, f.detections, int(f.detections.size()), o);
+          t.seconds.push_back(seconds_since(t0));
+          score(cat, f.truth.objects, r.scene.objects, t);
+        }
+        json j = t.summary("default");
+        j["objects"] = k;
+        by_objects.push_back(j);
+      }
+      // m candidates (the m objects of a scene) for N_c = 2: C(m, 2) hypotheses, shared prefixes.
+      for (int m : {2, 3, 4, 6}) {
+        std::vector<double> secs;
+        int hyps = 0, filters = 0, unshared = 0;
+        for (int s = 0; s < n_growth; ++s) {
+          const SyntheticFrame f = grid_scene(cat, cam, m, uint64_t(200 + s));
+          EstimateOptions o;
+          o.threads = threads;
+          const auto t0 = std::chrono::steady_clock::now();
+          const EstimateResult r = estimate_scene(f.depth, cam, cat, f.detections, 2, o);
+          secs.push_back(seconds_since(t0));
+          hyps = int(r.hypotheses.size());
+          filters = r.filters_run;
+          unshared = r.filters_needed_unshared;
+        }
+        std::sort(secs.begin(), secs.end());
+        by_candidates.push_back({{"candidates_m", m}, {"objects_n_c", 2}, {"hypotheses", hyps},
+                                 {"object_filters_run", filters}, {"object_filters_unshared", unshared},
+                                 {"median_seconds", secs[secs.size() / 2]}});
+      }
+      out["cost_growth"] = {{"by_objects", by_objects}, {"by_candidates", by_candidates},
+                            {"note", "default configuration; iterations are per hypothesis (split over its objects), "
+                                     "so the cost is about flat in N_c and linear in the distinct object filters"}};
+    }
 
     // ---- Time budget: the paper's budget (several seconds here) cut at 0.5, 1 and 2 s. -------------
     if (first_frame) {
       json budgets = json::array();
       double worst_overrun = 0;
       for (double budget : {0.5, 1.0, 2.0}) {
-        EstimateOptions o = paper_options(threads);
+        EstimateOptions o;  // the paper's budget with the fast rendering: several seconds here
+        o.threads = threads;
+        o.coarse_fraction = 0;
+        o.roi_side = 128;
         o.time_budget_s = budget;
         o.timeout_returns_best = true;
         std::string outcome = "finished";

@@ -82,6 +82,11 @@ srp::EstimateOptions estimate_options_from_c(const srp_estimate_options* in) {
   out.timeout_returns_best = o.timeout_returns_best == 1;
   out.max_hypotheses = uint64_t(o.max_hypotheses);
   out.progress = srp::capi::progress_from_c(o.progress, o.progress_user);
+  if (o.renderer != SRP_RENDER_CPU && o.renderer != SRP_RENDER_OSMESA)
+    srp::fail(SRP_E_INVALID_ARG, "options->renderer " + std::to_string(o.renderer) + " is not SRP_RENDER_CPU or SRP_RENDER_OSMESA");
+  if (o.full_frame != 0 && o.full_frame != 1) srp::fail(SRP_E_INVALID_ARG, "options->full_frame must be 0 or 1");
+  out.render_backend = o.renderer == SRP_RENDER_OSMESA ? srp::RenderBackend::OSMesa : srp::RenderBackend::Cpu;
+  out.full_frame = o.full_frame == 1;
   return out;
 }
 

@@ -25,8 +25,9 @@ def run(cmd):
     return done.stdout
 
 
-def scores(srp, dataset, csv):
-    report = json.loads(run([srp, "eval", dataset, csv, "--json"]))
+def scores(srp, dataset, csv, subset=()):
+    """`srp eval --json` of csv over dataset (subset: the --scenes / --images flags the CSV was made with)."""
+    report = json.loads(run([srp, "eval", dataset, csv, "--json"] + list(subset)))
     return {
         "grid": {"%g cm / %g deg" % (g["dt_m"] * 100, g["dtheta_deg"]): g["recall"] for g in report["grid"]},
         "ar": report["ar"], "ar_mssd": report["ar_mssd"], "ar_mspd": report["ar_mspd"], "ar_vsd": report["ar_vsd"],

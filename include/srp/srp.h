@@ -660,6 +660,14 @@ typedef struct srp_estimate_options {
   int32_t max_hypotheses;    /* cap on C(m, N_c); default 1000 */
   srp_progress_fn progress;  /* may be NULL */
   void *progress_user;
+  /* How the likelihood is rendered (appended fields; the same likelihood either way):
+   * renderer SRP_RENDER_CPU (default) or SRP_RENDER_OSMESA; full_frame 0 (default: each particle
+   * drawn into its detection's region of interest over the fixed objects composited once) or 1
+   * (each particle draws the whole frame with every fixed object and is scored over the region
+   * at the image's own resolution). The reference configuration of bench_estimate, the paper's
+   * way, is 625 x 400, OSMesa, full_frame 1: tens of times slower, kept to measure against. */
+  srp_render_backend renderer;
+  int32_t full_frame;
 } srp_estimate_options;
 
 SRP_API void srp_estimate_options_init(srp_estimate_options *options);

@@ -52,7 +52,7 @@ struct LinemodRecall {
 }  // namespace
 
 int cmd_bench(int argc, char** argv) {
-  Args args(argc, argv, 2);
+  Args args(argc, argv, 2, estimate_flag_names());
   std::set<std::string> known = estimate_option_names();
   known.insert({"out", "detections", "scenes", "images", "extra-detections"});
   const std::set<std::string> detector_flags = detector_option_names();

@@ -69,7 +69,7 @@ CameraFile read_camera_json(const std::string& path) {
 }  // namespace
 
 int cmd_estimate(int argc, char** argv) {
-  Args args(argc, argv, 2);
+  Args args(argc, argv, 2, estimate_flag_names());
   std::set<std::string> known = estimate_option_names();
   known.insert({"catalog", "depth", "camera", "detections", "count", "rgb", "out", "overlay", "detections-out"});
   const std::set<std::string> detector_flags = detector_option_names();

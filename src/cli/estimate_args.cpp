@@ -14,6 +14,11 @@ bool stderr_is_terminal() { return ::isatty(2) == 1; }
 
 EstimateOptions estimate_options_from_args(const Args& args, PoseMode fallback_mode) {
   EstimateOptions o;
+  if (args.has("config")) {
+    const std::string c = args.get("config");
+    if (c == "reference") o = reference_estimate_options();
+    else if (c != "default") fail(SRP_E_INVALID_ARG, "--config must be default or reference, got '" + c + "'");
+  }
   o.mode = fallback_mode;
   if (args.has("mode")) {
     const std::string m = args.get("mode");
@@ -32,14 +37,25 @@ EstimateOptions estimate_options_from_args(const Args& args, PoseMode fallback_m
   o.coarse_roi_side = args.get_int("coarse-roi-side", o.coarse_roi_side);
   o.coarse_lod = args.get_int("coarse-lod", o.coarse_lod);
   o.coarse_fraction = args.get_double("coarse-fraction", o.coarse_fraction);
+  o.fine_lod = args.get_int("fine-lod", o.fine_lod);
+  if (args.has("renderer")) {
+    const std::string r = args.get("renderer");
+    if (r == "cpu") o.render_backend = RenderBackend::Cpu;
+    else if (r == "osmesa") o.render_backend = RenderBackend::OSMesa;
+    else fail(SRP_E_INVALID_ARG, "--renderer must be cpu or osmesa, got '" + r + "'");
+  }
+  if (args.has("full-frame")) o.full_frame = true;
   o.timeout_returns_best = o.time_budget_s > 0;
   return o;
 }
 
 std::set<std::string> estimate_option_names() {
   return {"mode",     "particles",       "iterations", "seed",           "threads",        "budget",
-          "fine-particles", "roi-side", "coarse-roi-side", "coarse-lod", "coarse-fraction"};
+          "fine-particles", "roi-side", "coarse-roi-side", "coarse-lod", "coarse-fraction", "fine-lod",
+          "config", "renderer", "full-frame"};
 }
+
+std::set<std::string> estimate_flag_names() { return {"full-frame"}; }
 
 std::function<bool(double)> terminal_progress(const std::string& label) {
   if (!stderr_is_terminal()) return nullptr;

@@ -13,8 +13,11 @@ namespace srp::cli {
 // --mode 6dof|3dof|upright, --particles P, --iterations I, --seed S, --threads T, --budget SECONDS.
 // `fallback_mode` when --mode is absent.
 EstimateOptions estimate_options_from_args(const Args& args, PoseMode fallback_mode = PoseMode::SixDof);
-// The option names above, for Args::allow_only.
+// --config default|reference (reference_estimate_options, applied first), the search tuning flags
+// and --renderer cpu|osmesa, --full-frame.
+// The option names above, for Args::allow_only, and those of them that take no value (Args' flags).
 std::set<std::string> estimate_option_names();
+std::set<std::string> estimate_flag_names();
 // A progress callback drawing "[#####.....]  50 %  label" on stderr when it is a terminal (and
 // doing nothing otherwise); it never cancels.
 std::function<bool(double)> terminal_progress(const std::string& label);

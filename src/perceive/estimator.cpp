@@ -37,6 +37,9 @@ void check_options(const EstimateOptions& o) {
   if (o.rank_side < 4 || o.rank_side > 4096) bad("rank_side", "must be in [4, 4096]");
   if (o.coarse_lod < 0 || o.coarse_lod > 16) bad("coarse_lod", "must be in [0, 16]");
   if (o.fine_particles < 0 || o.fine_particles > o.particles) bad("fine_particles", "must be in [0, particles]");
+  if (o.fine_lod < 0 || o.fine_lod > 16) bad("fine_lod", "must be in [0, 16]");
+  if (o.render_backend != RenderBackend::Cpu && o.render_backend != RenderBackend::OSMesa)
+    bad("render_backend", "must be the CPU rasterizer or OSMesa");
 }
 
 // The union of the candidate boxes as a ranking view: its bounding rectangle at <= rank_side
@@ -79,6 +82,16 @@ uint64_t prefix_key(uint64_t seed, const Hypothesis& h, size_t len) {
 
 }  // namespace
 
+EstimateOptions reference_estimate_options() {
+  EstimateOptions o;
+  o.particles = 625;
+  o.iterations = 400;
+  o.coarse_fraction = 0;
+  o.full_frame = true;
+  o.render_backend = RenderBackend::OSMesa;
+  return o;
+}
+
 EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, const Catalog& catalog,
                               std::vector<Detection> detections, int n_objects, const EstimateOptions& options) {
   using clock = std::chrono::steady_clock;
@@ -111,6 +124,9 @@ EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, con
   fs.coarse_fraction = options.coarse_fraction;
   fs.coarse_lod = options.coarse_lod;
   fs.fine_particles = options.fine_particles;
+  fs.fine_lod = options.fine_lod;
+  fs.backend = options.render_backend;
+  fs.full_frame = options.full_frame;
   const int k_obj = int(hyps.front().size());
   fs.iterations = std::max(1, options.iterations / k_obj);
   std::optional<Pose> table = options.camera_from_table;
@@ -149,10 +165,7 @@ EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, con
   };
 
   std::map<std::vector<int>, ObjectEstimate> cache;
-  auto fine_mesh = [&](int object_id) -> const Mesh& {
-    const ObjectModel& m = *catalog.find(object_id);
-    return m.mesh_at_lod(m.lods.empty() ? 0 : 1);
-  };
+  auto fine_mesh = [&](int object_id) -> const Mesh& { return catalog.find(object_id)->mesh_at_lod(options.fine_lod); };
   const RoiView rank = make_rank_view(depth, camera, res.candidates, options.rank_side);
   Rasterizer rank_raster;
   std::vector<float> rank_depth(rank.size());

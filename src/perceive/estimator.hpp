@@ -25,6 +25,7 @@
 #include "core/scene.hpp"
 #include "perceive/detections.hpp"
 #include "perceive/hypotheses.hpp"
+#include "render/renderer.hpp"
 
 #include <functional>
 #include <optional>
@@ -53,6 +54,11 @@ struct EstimateOptions {
   double coarse_fraction = 0.5;    // of each object's iterations at the coarse level
   int coarse_lod = 1;              // mesh level of the coarse stage (ObjectModel::mesh_at_lod)
   int fine_particles = 0;          // particles of the fine stage (0 = particles; at most particles)
+  int fine_lod = 1;                // mesh level of the fine stage and of the fixed objects
+  // How d is computed (particle_filter.hpp): the CPU rasterizer or OSMesa, into the ROI over a
+  // background composited once (fast) or the whole frame with every fixed object per particle.
+  RenderBackend render_backend = RenderBackend::Cpu;
+  bool full_frame = false;
   int rank_side = 160;             // ranking render resolution (long side of the union of boxes)
   std::optional<Pose> camera_from_table;  // fitted with fit_table_plane when absent (3-DoF: required
                                           // to succeed; 6-DoF: used when a plane is found)
@@ -78,6 +84,12 @@ struct EstimateResult {
   int filters_needed_unshared = 0; // sum of hypothesis sizes
   bool timed_out = false;
 };
+
+// The reference configuration of bench_estimate, the paper's way: its budget (625 particles x 400
+// iterations), one full-resolution stage (no coarse level), every particle rendering the whole
+// frame with OSMesa. The same meshes (fine_lod) as the default, so that only the search budget and
+// the rendering differ.
+EstimateOptions reference_estimate_options();
 
 // Validates the inputs (depth size = camera size, detections as in validate_detections, n_objects
 // in [1, 64], options in range: each SRP_E_INVALID_ARG naming the field) and estimates the scene.

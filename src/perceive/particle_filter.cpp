@@ -171,10 +171,36 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
   const int n_coarse = std::clamp(int(std::floor(n_iter * s.coarse_fraction)), 0, n_iter - 1);
   const Mesh& fine_mesh = model.mesh_at_lod(s.fine_lod);
   const Mesh& coarse_mesh = model.mesh_at_lod(s.coarse_lod);
+  // Full frame: the ROI at the image's own resolution, the fixed objects drawn with every particle.
+  const int full_side = std::max(roi.w, roi.h);
+  const std::vector<RenderItem> no_fixed;
+  const std::vector<RenderItem>& composited = s.full_frame ? no_fixed : fixed;
   Level levels[2];
-  levels[1] = make_level(depth, camera, roi, s.roi_side, fine_mesh, fixed, s, scratch[0].rasterizer);
-  if (n_coarse > 0) levels[0] = make_level(depth, camera, roi, s.coarse_roi_side, coarse_mesh, fixed, s, scratch[0].rasterizer);
-  for (auto& sc : scratch) sc.depth.resize(std::max(sc.depth.size(), levels[1].view.size()));
+  levels[1] = make_level(depth, camera, roi, s.full_frame ? full_side : s.roi_side, fine_mesh, composited, s, scratch[0].rasterizer);
+  if (n_coarse > 0)
+    levels[0] = make_level(depth, camera, roi, s.full_frame ? full_side : s.coarse_roi_side, coarse_mesh, composited, s,
+                           scratch[0].rasterizer);
+  const size_t roi_px = std::max(levels[0].view.size(), levels[1].view.size());  // the coarse ROI may be the larger
+  for (auto& sc : scratch) sc.depth.resize(std::max(sc.depth.size(), roi_px));
+  std::vector<float> frame_background;  // full frame: the table plane (or nothing) over the whole image
+  if (s.full_frame) {
+    frame_background.assign(size_t(camera.width) * size_t(camera.height), 0.f);
+    if (s.table_background) plane_depth(camera, s.camera_from_table, frame_background.data());
+    for (auto& sc : scratch) {
+      sc.frame.resize(frame_background.size());
+      sc.frame_labels.resize(frame_background.size());
+      sc.items.reserve(fixed.size() + 1);
+    }
+  }
+  if (s.backend == RenderBackend::OSMesa)
+    for (auto& sc : scratch) {
+      if (!sc.renderer) sc.renderer = make_renderer(RenderBackend::OSMesa);  // SRP_E_BACKEND without a context
+      sc.frame_labels.resize(std::max(sc.frame_labels.size(), roi_px));      // OSMesa writes labels too
+    }
+  auto draw = [&](FilterScratch& sc, const Camera& cam, const RenderItem* items, size_t count, float* buffer, int32_t* labels) {
+    if (s.backend == RenderBackend::OSMesa) sc.renderer->render(cam, items, count, buffer, labels);
+    else sc.rasterizer.rasterize(cam, items, count, buffer, nullptr);
+  };
 
   // Coarse-to-fine in the particle count too: the fine stage refines a cloud that the coarse stage
   // has already concentrated, so it may run fewer particles (resampled down at the switch).
@@ -187,13 +213,25 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
   best.cost = INFINITY;
 
   // d of one particle at a level: rendered over the level's background in the scratch's buffer.
+  // Full frame: the whole scene drawn over the table plane, then the ROI's rows copied out.
   auto particle_cost = [&](const Level& lv, const Particle& p, FilterScratch& sc) {
-    std::memcpy(sc.depth.data(), lv.background.data(), lv.view.size() * sizeof(float));
     RenderItem item;
     item.mesh = lv.mesh;
     item.camera_from_object = to_pose(p).cast<float>();
-    item.label = 0;
-    sc.rasterizer.rasterize(lv.view.camera, &item, 1, sc.depth.data(), nullptr);
+    item.label = int32_t(fixed.size());
+    if (!s.full_frame) {
+      std::memcpy(sc.depth.data(), lv.background.data(), lv.view.size() * sizeof(float));
+      draw(sc, lv.view.camera, &item, 1, sc.depth.data(), sc.frame_labels.data());
+    } else {
+      std::memcpy(sc.frame.data(), frame_background.data(), frame_background.size() * sizeof(float));
+      sc.items.assign(fixed.begin(), fixed.end());
+      sc.items.push_back(item);
+      draw(sc, camera, sc.items.data(), sc.items.size(), sc.frame.data(), sc.frame_labels.data());
+      const Box& b = lv.view.box;
+      for (int y = 0; y < b.h; ++y)
+        std::memcpy(sc.depth.data() + size_t(y) * size_t(b.w), sc.frame.data() + size_t(b.y + y) * size_t(camera.width) + size_t(b.x),
+                    size_t(b.w) * sizeof(float));
+    }
     return roi_cost(lv.view, sc.depth.data(), s.likelihood);
   };
   const int flip_every = std::max(1, s.iterations / 10);

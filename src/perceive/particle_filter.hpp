@@ -20,6 +20,12 @@
 // box as a deep local optimum that the diffusion rarely leaves).
 // The result is the lowest-d particle of the fine stage.
 //
+// The reference configuration (bench_estimate's "(a)", the paper's way of rendering): with
+// full_frame every particle renders the whole frame — the table plane, every fixed object and the
+// particle's object, nothing composited in advance — and d is taken over the ROI at the image's own
+// resolution (roi_side and coarse_roi_side are then ignored); backend OSMesa draws it with OpenGL
+// (llvmpipe) instead of the CPU rasterizer. Both only change how the same d is computed.
+//
 // Deterministic: every random draw of particle j at iteration t comes from the stream
 // (stream_key, t, j), and resampling from (stream_key, t), so the result does not depend on the
 // number of threads. Allocation happens once per call, never per particle.
@@ -31,9 +37,11 @@
 #include "perceive/hypotheses.hpp"
 #include "perceive/likelihood.hpp"
 #include "render/cpu_rasterizer.hpp"
+#include "render/renderer.hpp"
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -65,12 +73,21 @@ struct FilterSettings {
   // catalog LODs are 1000 and 300 triangles; 300 loses thin parts (a mug's handle, and with it the
   // mug's yaw), so both stages default to the 1000-triangle level and coarse means a smaller ROI.
   int fine_lod = 1, coarse_lod = 1;
+  // The reference configuration (see the top of this file).
+  RenderBackend backend = RenderBackend::Cpu;
+  bool full_frame = false;
 };
 
-// Per-thread scratch: a rasterizer and a depth buffer (grown once, reused).
+// Per-thread scratch: a rasterizer and a depth buffer (grown once, reused); for the reference
+// configuration also its OSMesa renderer (made on first use), a full-frame depth and label buffer
+// and the list of items drawn per particle.
 struct FilterScratch {
   Rasterizer rasterizer;
   std::vector<float> depth;
+  std::unique_ptr<DepthRenderer> renderer;
+  std::vector<float> frame;
+  std::vector<int32_t> frame_labels;
+  std::vector<RenderItem> items;
 };
 
 struct ObjectEstimate {

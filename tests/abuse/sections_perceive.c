@@ -45,6 +45,10 @@ void section_estimate(void) {
       P_I32(srp_estimate_options, max_hypotheses, 0, "max_hypotheses"),
       P_I32(srp_estimate_options, max_hypotheses, INT32_MIN, "max_hypotheses"),
       P_I32(srp_estimate_options, timeout_returns_best, 2, "timeout_returns_best"),
+      P_I32(srp_estimate_options, renderer, 2, "renderer"),
+      P_I32(srp_estimate_options, renderer, -1, "renderer"),
+      P_I32(srp_estimate_options, full_frame, 2, "full_frame"),
+      P_I32(srp_estimate_options, full_frame, -7, "full_frame"),
   };
   static const poke bad_detections[] = {
       P_F64(srp_detection, x, NAN, "x"),

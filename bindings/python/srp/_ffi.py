@@ -286,7 +286,8 @@ class srp_estimate_options(Structure):
                 ("iterations", c_int32), ("lambda", c_double), ("truncation", c_double),
                 ("seed", c_uint64), ("threads", c_int32), ("time_budget_s", c_double),
                 ("timeout_returns_best", c_int32), ("max_hypotheses", c_int32),
-                ("progress", srp_progress_fn), ("progress_user", c_void_p)]
+                ("progress", srp_progress_fn), ("progress_user", c_void_p),
+                ("renderer", srp_render_backend), ("full_frame", c_int32)]
 
 
 class srp_estimate_info(Structure):

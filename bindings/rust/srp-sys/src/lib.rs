@@ -275,6 +275,7 @@ c_structs! {
         pub lambda: f64, pub truncation: f64, pub seed: u64, pub threads: i32,
         pub time_budget_s: f64, pub timeout_returns_best: i32, pub max_hypotheses: i32,
         pub progress: srp_progress_fn, pub progress_user: *mut c_void,
+        pub renderer: srp_render_backend, pub full_frame: i32,
     }
     pub struct srp_estimate_info {
         pub struct_size: u32, pub num_hypotheses: i32, pub best_hypothesis: i32,
