@@ -142,8 +142,9 @@ int main(int argc, char** argv) {
         }
       }
     }
-    json synth = {fast.summary("default"), fast_on_subset.summary("default_on_reference_subset")};
+    json synth = json::array({fast.summary("default")});
     if (n_ref > 0) {
+      synth.push_back(fast_on_subset.summary("default_on_reference_subset"));
       synth.push_back(reference.summary("reference (625 x 400, OSMesa, full frame)"));
       const double ref_med = reference.summary("").at("median_seconds"), fast_med = fast_on_subset.summary("").at("median_seconds");
       synth.push_back({{"speedup_default_over_reference", fast_med > 0 ? ref_med / fast_med : 0.0}});
@@ -200,6 +201,7 @@ int main(int argc, char** argv) {
       for (double budget : {0.5, 1.0, 2.0}) {
         EstimateOptions o;  // the paper's budget with the fast rendering: several seconds here
         o.threads = threads;
+        o.fine_particles = 0;
         o.coarse_fraction = 0;
         o.roi_side = 128;
         o.time_budget_s = budget;
@@ -272,7 +274,7 @@ int main(int argc, char** argv) {
       out["ycbv_dev"] = {{"default", yt.summary("default")}, {"frames", per_frame},
                          {"note", "rotation error ignores the symmetries models_info does not annotate (can, marker, block, brick)"}};
     } else {
-      out["ycbv_dev"] = "skipped (no ../shared/data/ycbv-dev)";
+      out["ycbv_dev"] = n_ycbv > 0 ? "skipped (no ../shared/data/ycbv-dev)" : "skipped (--ycbv-frames 0)";
     }
   } catch (const Error& e) {
     std::fprintf(stderr, "bench_estimate: %s\n", e.what());

@@ -238,7 +238,7 @@ TEST(PerceiveEstimate, BadInputsNameTheField) {
   EXPECT_EQ(code_of(f.depth, f.detections, 1, bad, &msg), SRP_E_INVALID_ARG);
   EXPECT_NE(msg.find("options.particles"), std::string::npos);
   bad = small_budget();
-  bad.fine_particles = bad.particles + 1;
+  bad.fine_particles = -1;
   EXPECT_EQ(code_of(f.depth, f.detections, 1, bad, &msg), SRP_E_INVALID_ARG);
   EXPECT_NE(msg.find("fine_particles"), std::string::npos);
   std::vector<Detection> unknown = f.detections;

@@ -76,6 +76,7 @@ TEST(PerceiveReference, OsmesaFullFrameRecoversAKnownPose) {
   EXPECT_EQ(o.particles, 625);
   EXPECT_EQ(o.iterations, 400);
   EXPECT_TRUE(o.full_frame);
+  EXPECT_EQ(o.fine_particles, 0);  // 625 particles throughout
   EXPECT_EQ(o.render_backend, RenderBackend::OSMesa);
   o.mode = PoseMode::ThreeDof;
   o.particles = 80;  // the paper's budget takes minutes with OSMesa; bench_estimate runs it

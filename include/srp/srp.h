@@ -649,7 +649,8 @@ typedef int (*srp_progress_fn)(const srp_progress *progress, void *user);
 typedef struct srp_estimate_options {
   uint32_t struct_size;
   srp_pose_mode mode;        /* default SRP_MODE_6DOF */
-  int32_t particles;         /* per object; default 625 (the paper's) */
+  int32_t particles;         /* per object; default 625 (the paper's); the fine half of the
+                              * iterations resamples them down to 250 (EstimateOptions::fine_particles) */
   int32_t iterations;        /* per hypothesis, split evenly over its objects; default 400 */
   double lambda;             /* w = exp(-lambda * d), d the mean truncated distance (m); 30000 */
   double truncation;         /* per-pixel distance cap tau, metres; default 0.02 */

@@ -36,7 +36,8 @@ void check_options(const EstimateOptions& o) {
   if (!(o.coarse_fraction >= 0 && o.coarse_fraction < 1)) bad("coarse_fraction", "must be in [0, 1)");
   if (o.rank_side < 4 || o.rank_side > 4096) bad("rank_side", "must be in [4, 4096]");
   if (o.coarse_lod < 0 || o.coarse_lod > 16) bad("coarse_lod", "must be in [0, 16]");
-  if (o.fine_particles < 0 || o.fine_particles > o.particles) bad("fine_particles", "must be in [0, particles]");
+  if (o.fine_particles < 0 || o.fine_particles > 1000000)
+    bad("fine_particles", "must be in [0, 1000000] (0 = particles; above particles means particles)");
   if (o.fine_lod < 0 || o.fine_lod > 16) bad("fine_lod", "must be in [0, 16]");
   if (o.render_backend != RenderBackend::Cpu && o.render_backend != RenderBackend::OSMesa)
     bad("render_backend", "must be the CPU rasterizer or OSMesa");
@@ -86,6 +87,7 @@ EstimateOptions reference_estimate_options() {
   EstimateOptions o;
   o.particles = 625;
   o.iterations = 400;
+  o.fine_particles = 0;  // all 625 throughout
   o.coarse_fraction = 0;
   o.full_frame = true;
   o.render_backend = RenderBackend::OSMesa;

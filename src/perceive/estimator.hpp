@@ -53,7 +53,11 @@ struct EstimateOptions {
   int coarse_roi_side = 32;        // coarse ROI sampling
   double coarse_fraction = 0.5;    // of each object's iterations at the coarse level
   int coarse_lod = 1;              // mesh level of the coarse stage (ObjectModel::mesh_at_lod)
-  int fine_particles = 0;          // particles of the fine stage (0 = particles; at most particles)
+  // Particles of the fine stage: the coarse stage's cloud is resampled down to this many at the
+  // switch (0 = particles; more than particles means particles). The default's 250 of 625 cost no
+  // accuracy on household-3dof, clutter-6dof and ycbv-dev (two seeds each) and took the median
+  // from 3.54 to 2.16 s per clutter-6dof image (README "DIGEST configurations").
+  int fine_particles = 250;
   int fine_lod = 1;                // mesh level of the fine stage and of the fixed objects
   // How d is computed (particle_filter.hpp): the CPU rasterizer or OSMesa, into the ROI over a
   // background composited once (fast) or the whole frame with every fixed object per particle.

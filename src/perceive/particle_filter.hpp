@@ -52,7 +52,7 @@ struct ObjectModel;
 
 struct FilterSettings {
   int particles = 625;
-  int fine_particles = 0;          // particles in the fine stage (<= particles; 0 = particles)
+  int fine_particles = 0;          // particles in the fine stage (0 or more than particles = particles)
   int iterations = 100;            // this object's share
   double lambda = 30000;           // per metre of mean pixel distance (the ceiling, see below)
   double ess_fraction = 0.2;       // tempering: keep the effective sample size >= this * N
