@@ -17,16 +17,10 @@ namespace srp {
 namespace {
 
 using test::kDeg;
+using test::on_table;
 
 Camera test_camera() { return test::vga_camera(); }
 const Catalog& tableware() { return test::tableware_catalog(); }
-
-SceneObject on_table(int id, double x, double y, double yaw_deg) {
-  SceneObject o;
-  o.object_id = id;
-  o.camera_from_object = Eigen::Translation3d(x, y, 0) * Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ());
-  return o;
-}
 
 EstimateOptions small_budget() {
   EstimateOptions o;

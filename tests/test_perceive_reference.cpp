@@ -17,13 +17,7 @@ namespace srp {
 namespace {
 
 using test::kDeg;
-
-SceneObject on_table(int id, double x, double y, double yaw_deg) {
-  SceneObject o;
-  o.object_id = id;
-  o.camera_from_object = Eigen::Translation3d(x, y, 0) * Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ());
-  return o;
-}
+using test::on_table;
 
 // Two objects, so that the second is filtered over the first one fixed (composited once in the
 // fast path, drawn with every particle in the full frame).

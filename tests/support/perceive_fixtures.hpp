@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/camera.hpp"
+#include "core/scene.hpp"
 #include "model/catalog.hpp"
 #include "model/tableware.hpp"
 
@@ -18,6 +19,15 @@ inline Camera vga_camera() {
   c.width = 640;
   c.height = 480;
   return c;
+}
+
+// Object `id` standing upright on the table at (x, y) metres, turned yaw_deg about the table normal
+// (a table_from_object pose for render_synthetic_frame).
+inline SceneObject on_table(int id, double x, double y, double yaw_deg) {
+  SceneObject o;
+  o.object_id = id;
+  o.camera_from_object = Eigen::Translation3d(x, y, 0) * Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ());
+  return o;
 }
 
 // make_tableware(), made once per test program.
