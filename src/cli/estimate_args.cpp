@@ -1,5 +1,7 @@
 #include "cli/estimate_args.hpp"
 
+#include "cli/render_scene.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <unistd.h>
@@ -38,12 +40,7 @@ EstimateOptions estimate_options_from_args(const Args& args, PoseMode fallback_m
   o.coarse_lod = args.get_int("coarse-lod", o.coarse_lod);
   o.coarse_fraction = args.get_double("coarse-fraction", o.coarse_fraction);
   o.fine_lod = args.get_int("fine-lod", o.fine_lod);
-  if (args.has("renderer")) {
-    const std::string r = args.get("renderer");
-    if (r == "cpu") o.render_backend = RenderBackend::Cpu;
-    else if (r == "osmesa") o.render_backend = RenderBackend::OSMesa;
-    else fail(SRP_E_INVALID_ARG, "--renderer must be cpu or osmesa, got '" + r + "'");
-  }
+  if (args.has("renderer")) o.render_backend = parse_backend(args.get("renderer"), "--renderer");
   if (args.has("full-frame")) o.full_frame = true;
   o.timeout_returns_best = o.time_budget_s > 0;
   return o;

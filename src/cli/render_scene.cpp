@@ -10,10 +10,10 @@
 
 namespace srp::cli {
 
-RenderBackend parse_backend(const std::string& name) {
+RenderBackend parse_backend(const std::string& name, const std::string& flag) {
   if (name == "cpu") return RenderBackend::Cpu;
   if (name == "osmesa") return RenderBackend::OSMesa;
-  fail(SRP_E_INVALID_ARG, "--backend must be cpu or osmesa, got '" + name + "'");
+  fail(SRP_E_INVALID_ARG, flag + " must be cpu or osmesa, got '" + name + "'");
 }
 
 RenderSummary render_scene_to_files(const Scene& scene, const Catalog& catalog, const RenderSceneOptions& options,

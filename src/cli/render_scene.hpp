@@ -25,7 +25,8 @@ struct RenderSummary {
   double min_depth = 0, max_depth = 0;    // metres over covered pixels
 };
 
-RenderBackend parse_backend(const std::string& name);
+// "cpu" or "osmesa"; anything else is SRP_E_INVALID_ARG naming `flag`.
+RenderBackend parse_backend(const std::string& name, const std::string& flag = "--backend");
 RenderSummary render_scene_to_files(const Scene& scene, const Catalog& catalog, const RenderSceneOptions& options,
                                     const std::string& out_dir);
 void print_summary(const RenderSummary& summary);
