@@ -217,8 +217,11 @@ TEST(Catalog, BopFolderErrors) {
   expect_error([&] { load_catalog(dir); }, SRP_E_FORMAT, "models_info.json: key 'abc'");
   write_text(dir + "/models_info.json", R"({"4": {"symmetries_discrete": [[1, 0]]}})");
   expect_error([&] { load_catalog(dir); }, SRP_E_FORMAT, "[\"4\"].symmetries_discrete[0]: expected an array of 16");
+  // A continuous axis off the origin: the offset (mm) is a point on it.
   write_text(dir + "/models_info.json", R"({"4": {"symmetries_continuous": [{"axis": [0, 0, 1], "offset": [5, 0, 0]}]}})");
-  expect_error([&] { load_catalog(dir); }, SRP_E_FORMAT, "symmetries_continuous[0].offset: must be 0");
+  EXPECT_TRUE(load_catalog(dir).objects[0].symmetry_axis_point.isApprox(Eigen::Vector3d(0.005, 0, 0)));
+  write_text(dir + "/models_info.json", R"({"4": {"symmetries_continuous": [{"axis": [0, 0, 1], "offset": [5, 0]}]}})");
+  expect_error([&] { load_catalog(dir); }, SRP_E_FORMAT, "symmetries_continuous[0].offset: expected an array of 3");
   write_text(dir + "/models_info.json", R"({"4": )");
   expect_error([&] { load_catalog(dir); }, SRP_E_FORMAT, "models_info.json: malformed JSON at byte");
 }

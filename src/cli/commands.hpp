@@ -14,5 +14,6 @@ int cmd_plan(int argc, char** argv);
 int cmd_tray_demo(int argc, char** argv);
 int cmd_estimate(int argc, char** argv);
 int cmd_bench(int argc, char** argv);
+int cmd_symmetries(int argc, char** argv);
 
 }  // namespace srp::cli

@@ -36,9 +36,13 @@ const char* kUsage =
     "  bench DATASET [--out RESULTS.csv] [--detections FILE | --detector linemod [detector opts]\n"
     "        [--extra-detections E]] [--scenes N] [--images K] [estimate opts]\n"
     "                                        DIGEST over a BOP dataset; writes a BOP results CSV\n"
-    "  eval DATASET RESULTS.csv [--json] [--scenes N] [--images K]\n"
+    "  eval DATASET RESULTS.csv [--json] [--scenes N] [--images K] [--symmetries FILE|geometric]\n"
     "                                        pose errors of a BOP results CSV: the (dt, dtheta) grid,\n"
-    "                                        BOP AR (VSD, MSSD, MSPD) and run time\n"
+    "                                        BOP AR (VSD, MSSD, MSPD) and run time; symmetries from\n"
+    "                                        FILE or found in the meshes instead of models_info's\n"
+    "  symmetries PATH [--tolerance MM] [--out FILE] [--tests]\n"
+    "                                        the geometric symmetries of a catalog's meshes; FILE in\n"
+    "                                        models_info format, for eval --symmetries\n"
     "  graph SCENE.json [--catalog PATH|tableware] [--dot OUT.dot] [--json OUT.json] [--svg OUT.svg]\n"
     "        [--no-near] [--near-factor F]   the scene graph: relations printed, JSON, DOT, SVG\n"
     "                                        (SVG through Graphviz's dot when it is on PATH)\n"
@@ -82,6 +86,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(cmd, "tray-demo")) return srp::cli::cmd_tray_demo(argc, argv);
     if (!std::strcmp(cmd, "estimate")) return srp::cli::cmd_estimate(argc, argv);
     if (!std::strcmp(cmd, "bench")) return srp::cli::cmd_bench(argc, argv);
+    if (!std::strcmp(cmd, "symmetries")) return srp::cli::cmd_symmetries(argc, argv);
     std::fprintf(stderr, "srp: unknown command '%s'\n\n%s", cmd, kUsage);
     return 2;
   } catch (const srp::Error& e) {

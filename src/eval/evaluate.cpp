@@ -6,7 +6,9 @@
 #include "eval/vsd.hpp"
 #include "io/bop.hpp"
 #include "io/image_io.hpp"
+#include "model/bop_symmetries.hpp"
 #include "model/catalog.hpp"
+#include "model/geometric_symmetry.hpp"
 #include "render/cpu_rasterizer.hpp"
 
 #include <nlohmann/json.hpp>
@@ -81,7 +83,22 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
   const fs::path split = fs::is_directory(root / "test") ? root / "test" : root;
   CatalogOptions copts;
   copts.lod_triangles.clear();  // evaluation uses the full meshes only
-  const Catalog catalog = load_bop_models(find_models_dir(root), copts);
+  Catalog catalog = load_bop_models(find_models_dir(root), copts);
+  EvalReport report;
+  if (options.symmetries == EvalOptions::Symmetries::File) {
+    apply_symmetry_file(options.symmetry_file, catalog);
+    report.symmetries = "file " + options.symmetry_file;
+  } else if (options.symmetries == EvalOptions::Symmetries::Geometric) {
+    SymmetrySearchOptions so;
+    so.tolerance = options.symmetry_tolerance;
+    for (ObjectModel& o : catalog.objects) apply_symmetries(find_geometric_symmetries(o.mesh, so), o);
+    char text[64];
+    std::snprintf(text, sizeof text, "geometric (%.1f mm)", options.symmetry_tolerance * 1000);
+    report.symmetries = text;
+  }
+  for (const ObjectModel& o : catalog.objects)
+    report.object_symmetry[o.id] = o.symmetry == Symmetry::Continuous ? "continuous" + std::string(o.symmetries.empty() ? "" : " + discrete (" + std::to_string(o.symmetries.size()) + ")")
+                                   : o.symmetries.empty() ? "none" : "discrete (" + std::to_string(o.symmetries.size()) + ")";
 
   // ---- the dataset's images ---------------------------------------------------------------------
   std::map<std::pair<int, int>, ImageData> images;
@@ -134,7 +151,6 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
     by_image[{res.scene_id, res.im_id}].push_back(r);
   }
 
-  EvalReport report;
   report.estimates = int(results.size());
   const std::vector<double> vsd_taus = steps(0.05, 0.05, 10);  // fractions of the diameter
   CpuRenderer renderer(options.render_threads);
@@ -258,6 +274,13 @@ std::string format_report(const EvalReport& r) {
   std::snprintf(buf, sizeof buf, "targets %d (visib >= 0.1), matched %d, estimates %d, images %d\n", r.targets,
                 r.matched, r.estimates, r.images);
   s += buf;
+  s += "symmetries: " + r.symmetries;
+  if (r.symmetries != "annotated") {
+    std::string sep = " — ";
+    for (const auto& [id, what] : r.object_symmetry)
+      if (what != "none") s += sep + std::to_string(id) + ": " + what, sep = ", ";
+  }
+  s += "\n";
   s += "recall (te <= dt and re <= dtheta):\n          ";
   for (double th : r.grid_dtheta_deg) {
     std::snprintf(buf, sizeof buf, "%7.0f deg", th);
@@ -289,6 +312,10 @@ nlohmann::json report_to_json(const EvalReport& r, bool per_instance) {
   using nlohmann::json;
   json j;
   j["targets"] = r.targets, j["matched"] = r.matched, j["estimates"] = r.estimates, j["images"] = r.images;
+  j["symmetries"] = r.symmetries;
+  json per_object = json::object();
+  for (const auto& [id, what] : r.object_symmetry) per_object[std::to_string(id)] = what;
+  j["object_symmetries"] = per_object;
   json grid = json::array();
   for (size_t a = 0; a < r.grid_dt.size(); ++a)
     for (size_t b = 0; b < r.grid_dtheta_deg.size(); ++b)

@@ -16,6 +16,7 @@
 #include "core/pose.hpp"
 
 #include <nlohmann/json_fwd.hpp>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,12 @@ struct EvalOptions {
   // id): the subset `srp bench --scenes N --images K` estimated. Rows outside it are errors.
   int max_scenes = 1 << 30, max_images = 1 << 30;
   double vsd_delta = 0.015;  // metres
+  // Where the symmetries come from: the dataset's models_info.json (default); a file in the same
+  // format whose entries replace those objects' annotation (model/bop_symmetries.hpp); or the
+  // meshes' own geometric symmetries (model/geometric_symmetry.hpp, at this tolerance).
+  enum class Symmetries { Annotated, File, Geometric } symmetries = Symmetries::Annotated;
+  std::string symmetry_file;
+  double symmetry_tolerance = 0.005;  // metres
   int render_threads = 0;    // 0 = all cores
 };
 
@@ -51,6 +58,8 @@ struct EvalReport {
   double time_per_image_median = -1, time_per_image_mean = -1;  // seconds; -1 = no times
   double time_per_scene_median = -1;
   std::vector<InstanceEval> instances;
+  std::string symmetries = "annotated";  // "annotated" (models_info), "file PATH", "geometric (T mm)"
+  std::map<int, std::string> object_symmetry;  // per object id: "none", "continuous", "discrete (N)"
 };
 
 // Throws srp::Error naming the file, line and field: a missing dataset file (SRP_E_NOT_FOUND),

@@ -23,6 +23,7 @@ std::vector<Pose> symmetry_transforms(const ObjectModel& model, int continuous_s
     for (int k = 0; k < steps; ++k) {
       Pose r = Pose::Identity();
       r.linear() = Eigen::AngleAxisd(2 * M_PI * k / steps, axis).toRotationMatrix();
+      r.translation() = model.symmetry_axis_point - r.linear() * model.symmetry_axis_point;  // about the axis line
       out.push_back(r * d);
     }
   return out;
@@ -35,6 +36,9 @@ RotationTranslationError rt_error(const ObjectModel& model, const Pose& estimate
   for (const Pose& d : discrete) {
     const Pose g = truth * d;  // an equivalent ground truth
     double rot;
+    // The translation error of a point on the continuous axis (which turns about the axis leave in
+    // place): the model origin's when the axis passes through it, as always without one.
+    const Eigen::Vector3d ref = model.symmetry == Symmetry::Continuous ? model.symmetry_axis_point : Eigen::Vector3d::Zero();
     if (model.symmetry == Symmetry::Continuous) {
       // Rotation about the axis is unobservable: compare the axis directions only.
       const Eigen::Vector3d a = model.symmetry_axis.normalized();
@@ -43,7 +47,8 @@ RotationTranslationError rt_error(const ObjectModel& model, const Pose& estimate
     } else {
       rot = rotation_angle(estimate.linear().transpose() * g.linear());
     }
-    const double trans = (estimate.translation() - g.translation()).norm();
+    const Eigen::Vector3d e_ref = estimate.linear() * ref + estimate.translation(), g_ref = g.linear() * ref + g.translation();
+    const double trans = (e_ref - g_ref).norm();
     if (rot < best.rotation - 1e-12 || (std::abs(rot - best.rotation) <= 1e-12 && trans < best.translation))
       best = {trans, rot};
   }

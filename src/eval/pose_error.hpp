@@ -1,6 +1,7 @@
 // Pose errors of one estimate against one ground-truth pose, symmetry-aware:
 //  - the paper's criterion: translation error and rotation error, where rotation about a continuous
-//    symmetry axis is ignored (the angle between the estimated and true axis directions) and a
+//    symmetry axis is ignored (the angle between the estimated and true axis directions; the
+//    translation error is then that of the axis point, model.symmetry_axis_point) and a
 //    discrete symmetry set is minimised over;
 //  - BOP's MSSD (max symmetry-aware surface distance, metres) and MSPD (max symmetry-aware
 //    projection distance, pixels), minimised over the symmetry set with continuous symmetries

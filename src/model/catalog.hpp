@@ -33,10 +33,10 @@
 //
 // ---- BOP models folder --------------------------------------------------------------------------
 // models_info.json (keys = object ids; "symmetries_discrete": row-major 4x4 in millimetres,
-// "symmetries_continuous": [{"axis": [..], "offset": [0, 0, 0]}], optional "name") next to
+// "symmetries_continuous": [{"axis": [..], "offset": [..]}], optional "name") next to
 // obj_XXXXXX.ply in millimetres: unit_scale 0.001, support none, no grasps, no proximity region,
 // name "obj_XXXXXX" unless models_info gives one. A continuous symmetry wins over discrete ones
-// (both are kept); a non-zero continuous offset is rejected (the axis must pass the origin).
+// (both are kept); the continuous offset (mm) is a point on the axis (model/bop_symmetries.hpp).
 #pragma once
 
 #include "core/pose.hpp"
@@ -65,6 +65,7 @@ struct ObjectModel {
   double unit_scale = 1.0;
   Symmetry symmetry = Symmetry::None;
   Eigen::Vector3d symmetry_axis{0, 0, 1};
+  Eigen::Vector3d symmetry_axis_point{0, 0, 0};  // a point on the continuous axis (object frame)
   std::vector<Pose> symmetries;  // discrete, identity excluded
   Support support = Support::None;
   std::vector<Pose> grasps;      // object_from_gripper

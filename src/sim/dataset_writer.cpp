@@ -1,6 +1,8 @@
 // The synthetic BOP dataset writer (see dataset_writer.hpp).
 #include "sim/dataset_writer.hpp"
 
+#include "model/bop_symmetries.hpp"
+
 #include "core/error.hpp"
 #include "io/bop.hpp"
 #include "io/image_io.hpp"
@@ -129,25 +131,7 @@ void write_bop_models(const Catalog& catalog, const std::string& models_dir) {
     info["min_x"] = mm(b.min().x()), info["min_y"] = mm(b.min().y()), info["min_z"] = mm(b.min().z());
     info["size_x"] = mm(b.sizes().x()), info["size_y"] = mm(b.sizes().y()), info["size_z"] = mm(b.sizes().z());
     info["name"] = o.name;
-    if (o.symmetry == Symmetry::Continuous) {
-      const Eigen::Vector3d a = o.symmetry_axis.normalized();
-      info["symmetries_continuous"] = json::array({{{"axis", {a.x(), a.y(), a.z()}}, {"offset", {0, 0, 0}}}});
-    }
-    if (!o.symmetries.empty()) {
-      json list = json::array();
-      for (const Pose& s : o.symmetries) {
-        json m = json::array();
-        for (int r = 0; r < 4; ++r)
-          for (int c = 0; c < 4; ++c) {
-            double v = s.matrix()(r, c);
-            if (c == 3 && r < 3) v = mm(v);
-            if (std::abs(v) < 1e-12) v = 0;
-            m.push_back(v);
-          }
-        list.push_back(m);
-      }
-      info["symmetries_discrete"] = list;
-    }
+    info.update(bop_symmetry_fields(o));
     text += std::string(k ? ",\n  " : "\n  ") + "\"" + std::to_string(o.id) + "\": " + info.dump();
   }
   text += "\n}\n";

@@ -1,0 +1,43 @@
+// srp symmetries PATH [--tolerance MM] [--out FILE] [--tests]: the geometric symmetries of each
+// object of a catalog (model/geometric_symmetry.hpp), printed, and written as BOP models_info
+// symmetry fields (millimetres) for `srp eval --symmetries FILE`.
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "model/bop_symmetries.hpp"
+#include "model/catalog.hpp"
+#include "model/geometric_symmetry.hpp"
+
+#include <cstdio>
+
+namespace srp::cli {
+
+int cmd_symmetries(int argc, char** argv) {
+  Args args(argc, argv, 2, {"tests"});
+  args.allow_only({"tolerance", "out", "tests"});
+  if (args.positional().size() != 1)
+    fail(SRP_E_INVALID_ARG, "usage: srp symmetries PATH [--tolerance MM] [--out FILE] [--tests]");
+  SymmetrySearchOptions options;
+  options.tolerance = args.get_double("tolerance", options.tolerance * 1000) / 1000;
+  if (!(options.tolerance > 0)) fail(SRP_E_INVALID_ARG, "--tolerance: must be > 0 (millimetres)");
+  Catalog catalog = load_catalog(args.positional()[0]);
+  std::printf("tolerance %.1f mm (largest surface deviation of a symmetry)\n", options.tolerance * 1000);
+  for (ObjectModel& o : catalog.objects) {
+    const GeometricSymmetries found = find_geometric_symmetries(o.mesh, options);
+    apply_symmetries(found, o);
+    std::string what = found.continuous ? "continuous axis (" + std::to_string(found.axis.x()).substr(0, 5) + ", " +
+                                              std::to_string(found.axis.y()).substr(0, 5) + ", " +
+                                              std::to_string(found.axis.z()).substr(0, 5) + ")"
+                                        : std::string("no continuous axis");
+    std::printf("%4d %-24s %s, %zu discrete turn(s)\n", o.id, o.name.c_str(), what.c_str(), found.discrete.size());
+    if (args.has("tests"))
+      for (const SymmetryTest& t : found.tests)
+        std::printf("       %-52s deviation %6.2f mm %s\n", t.name.c_str(), t.deviation * 1000, t.accepted ? "yes" : "");
+  }
+  if (args.has("out")) {
+    write_symmetry_file(catalog, args.get("out"));
+    std::printf("-> %s\n", args.get("out").c_str());
+  }
+  return 0;
+}
+
+}  // namespace srp::cli
