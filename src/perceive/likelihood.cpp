@@ -61,8 +61,8 @@ void plane_depth(const Camera& camera, const Pose& camera_from_plane, float* out
 
 namespace {
 
-inline float pixel_cost(float o, float r, float ray, float tau, float tau_occluded) {
-  const float both = std::min(std::fabs(r - o) * ray, r > o ? tau_occluded : tau);
+inline float pixel_cost(float o, float r, float ray, float tau) {
+  const float both = std::min(std::fabs(r - o) * ray, tau);
   const bool ho = o > 0.f, hr = r > 0.f;
   return ho ? (hr ? both : tau) : (hr ? 0.25f * tau : 0.f);
 }
@@ -71,7 +71,7 @@ inline float pixel_cost(float o, float r, float ray, float tau, float tau_occlud
 // float reduction would not get without -ffast-math), then the lanes in a fixed order: the same
 // bits on every run and thread.
 template <bool Masked>
-double sum_costs(const RoiView& view, const float* rendered, float tau, float tau_occluded) {
+double sum_costs(const RoiView& view, const float* rendered, float tau) {
   const size_t n = view.observed.size();
   const float* o = view.observed.data();
   const float* ray = view.ray_norm.data();
@@ -83,13 +83,13 @@ double sum_costs(const RoiView& view, const float* rendered, float tau, float ta
     const size_t block_end = std::min(n - (n - k) % 8, k + 2048);  // float partials stay short
     for (; k < block_end; k += 8)
       for (int l = 0; l < 8; ++l) {
-        const float c = pixel_cost(o[k + l], rendered[k + l], ray[k + l], tau, tau_occluded);
+        const float c = pixel_cost(o[k + l], rendered[k + l], ray[k + l], tau);
         acc[l] += Masked ? m[k + l] * c : c;
       }
     total += double((acc[0] + acc[1]) + (acc[2] + acc[3])) + double((acc[4] + acc[5]) + (acc[6] + acc[7]));
   }
   for (; k < n; ++k) {
-    const float c = pixel_cost(o[k], rendered[k], ray[k], tau, tau_occluded);
+    const float c = pixel_cost(o[k], rendered[k], ray[k], tau);
     total += Masked ? m[k] * c : c;
   }
   return total;
@@ -98,8 +98,8 @@ double sum_costs(const RoiView& view, const float* rendered, float tau, float ta
 }  // namespace
 
 double roi_cost(const RoiView& view, const float* rendered, const LikelihoodParams& params) {
-  const double total = view.mask.empty() ? sum_costs<false>(view, rendered, params.truncation, params.occluded_cap())
-                                         : sum_costs<true>(view, rendered, params.truncation, params.occluded_cap());
+  const double total = view.mask.empty() ? sum_costs<false>(view, rendered, params.truncation)
+                                         : sum_costs<true>(view, rendered, params.truncation);
   return total * view.pixel_weight;
 }
 

@@ -31,8 +31,6 @@ namespace srp {
 
 struct LikelihoodParams {
   float truncation = 0.02f;  // tau, metres
-  float occluded_truncation = -1.f;  // cap where the observed point is in front of the rendered one (< 0: tau)
-  float occluded_cap() const { return occluded_truncation < 0 ? truncation : occluded_truncation; }
 };
 
 // The observed depth seen through an ROI camera: the crop [box) of the image resampled to
