@@ -12,7 +12,9 @@ and the real ycbv-dev frames (../shared/data/ycbv-dev, skipped when absent), per
                  the work folder, built once per set);
   - the baselines fpfh, ppf, bficp when build/bin/srp_baseline exists (-DSRP_BUILD_BASELINES=ON).
 Each entry: the (dt, dtheta) recall grid, AR, AR_MSSD / AR_MSPD / AR_VSD and the median seconds
-per image. --growth N adds bench_estimate's cost growth (seconds against N_c = 2, 4, 6, 8 and
+per image; on ycbv-dev (whose models_info annotates no symmetry) also "geometric_symmetries": the
+same scores with the meshes' own geometric symmetries honoured (`srp eval --symmetries geometric`,
+5 mm; model/geometric_symmetry.hpp). --growth N adds bench_estimate's cost growth (seconds against N_c = 2, 4, 6, 8 and
 against m candidates at N_c = 2) over N scenes each.
 
   bench/run_digest_bench.py [--build DIR] [--work DIR] [--scenes N] [--reference-images K]
@@ -69,9 +71,16 @@ def main():
             if not os.path.isdir(os.path.join(dataset, "test")):
                 run([srp, "gen", name, dataset] + seed + (["--scenes", str(args.scenes)] if args.scenes else []))
         res = {}
+
+        def score(csv, frames):
+            out = scores(srp, dataset, csv, frames)
+            if name == "ycbv-dev":
+                out["geometric_symmetries"] = scores(srp, dataset, csv, frames, ["--symmetries", "geometric"])
+            return out
+
         csv = os.path.join(work, "%s-default.csv" % name)
         bench(srp, dataset, csv, subset, seed)
-        res["default"] = scores(srp, dataset, csv, subset)
+        res["default"] = score(csv, subset)
         k = args.reference_images
         if k > 0:
             ref_subset = ["--scenes", str(k), "--images", "1"]
@@ -79,21 +88,21 @@ def main():
                 csv = os.path.join(work, "%s-%s-subset.csv" % (name, config))
                 bench(srp, dataset, csv, ref_subset, seed + ["--config", config])
                 key = "reference_subset" if config == "reference" else "default_on_reference_subset"
-                res[key] = scores(srp, dataset, csv, ref_subset)
+                res[key] = score(csv, ref_subset)
             fast = res["default_on_reference_subset"]["median_seconds_per_image"]
             res["speedup_default_over_reference"] = res["reference_subset"]["median_seconds_per_image"] / fast if fast else None
         if args.linemod:
             csv = os.path.join(work, "%s-linemod.csv" % name)
             cache = os.path.join(work, "%s-linemod.yml.gz" % name)
             text = bench(srp, dataset, csv, subset, seed + ["--detector", "linemod", "--detector-cache", cache])
-            res["linemod"] = scores(srp, dataset, csv, subset)
+            res["linemod"] = score(csv, subset)
             recall = re.search(r"linemod: .*", text)
             res["linemod"]["detection_recall"] = recall.group(0) if recall else None
         if have_baselines:
             for method in ("fpfh", "ppf", "bficp"):
                 csv = os.path.join(work, "%s-%s.csv" % (name, method))
                 run([baseline, dataset, "--method", method, "--out", csv] + seed + subset)
-                res[method] = scores(srp, dataset, csv, subset)
+                res[method] = score(csv, subset)
         out[name] = res
     if args.growth > 0:
         report = run([os.path.join(args.build, "bin", "bench_estimate"), "--scenes", "0", "--ycbv-frames", "0",

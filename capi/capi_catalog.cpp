@@ -102,6 +102,7 @@ SRP_API srp_status srp_catalog_object_info(const srp_catalog* catalog, int32_t i
     info.symmetry = static_cast<srp_symmetry>(o.symmetry);
     for (int k = 0; k < 3; ++k) {
       info.symmetry_axis[k] = o.symmetry_axis[k];
+      info.symmetry_axis_point[k] = o.symmetry_axis_point[k];
       info.bbox_min[k] = o.bbox.min()[k];
       info.bbox_max[k] = o.bbox.max()[k];
     }

@@ -7,19 +7,21 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="$(nproc)"
+# Each phase header says how long the run has taken so far (where CI's time goes).
+phase() { echo "== $* (at $((SECONDS / 60)) min $((SECONDS % 60)) s)"; }
 
-echo "== build (Release)"
+phase "build (Release)"
 "$root/scripts/build.sh"
-echo "== ctest (Release)"
+phase "ctest (Release)"
 (cd "$root/build" && ctest --output-on-failure -j"$jobs" --timeout 900)
 
 # The sanitizer build is clang's (README "Hardening"): the same build gives ASan + UBSan (including
 # float-cast-overflow, which GCC's UBSan lacks) for every test and the libFuzzer targets.
 sanitize_build="${SANITIZE_BUILD_DIR:-$root/build-sanitize}"
-echo "== build (clang: ASan + UBSan + libFuzzer targets)"
+phase "build (clang: ASan + UBSan + libFuzzer targets)"
 CC=clang CXX=clang++ BUILD_DIR="$sanitize_build" BUILD_TYPE=RelWithDebInfo "$root/scripts/build.sh" \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DSRP_FUZZ=ON -DSRP_BUILD_BENCH=OFF
-echo "== ctest (ASan + UBSan)"
+phase "ctest (ASan + UBSan)"
 # detect_leaks: LeakSanitizer is on; Mesa's llvmpipe keeps a few process-lifetime allocations, which
 # tests/lsan.supp names.
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1"
@@ -29,10 +31,10 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # Each fuzzer over its seeds and regressions for a fixed seed and input count (the same inputs on
 # every machine, so CI cannot fail by luck); any crash, hang, leak or sanitizer report fails.
 # Open-ended fuzzing with fresh seeds is scripts/fuzz.sh SECONDS.
-echo "== fuzz (seed ${FUZZ_SEED:-1}, ${FUZZ_RUNS:-4000} inputs per target, at most ${FUZZ_SECONDS:-120} s)"
+phase "fuzz (seed ${FUZZ_SEED:-1}, ${FUZZ_RUNS:-4000} inputs per target, at most ${FUZZ_SECONDS:-120} s)"
 FUZZ_SEED="${FUZZ_SEED:-1}" FUZZ_RUNS="${FUZZ_RUNS:-4000}" BUILD_DIR="$sanitize_build" \
   "$root/scripts/fuzz.sh" "${FUZZ_SECONDS:-120}"
 # The concurrency tests once more under ThreadSanitizer (its own build of the library, build-tsan).
-echo "== ThreadSanitizer (test_concurrency)"
+phase "ThreadSanitizer (test_concurrency)"
 "$root/scripts/tsan.sh"
-echo "== all tests passed"
+phase "all tests passed"

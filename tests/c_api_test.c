@@ -89,6 +89,9 @@ static void test_catalog(const char *dir, srp_catalog **out) {
   CHECK(info.id == 6);
   CHECK(info.name != NULL && strlen(info.name) > 0);
   CHECK(info.symmetry == SRP_SYMMETRY_CONTINUOUS);
+  CHECK(info.symmetry_axis[2] > 0.999);
+  /* The catalog JSON's axes pass through the origin (BOP models may give another point). */
+  CHECK(info.symmetry_axis_point[0] == 0 && info.symmetry_axis_point[1] == 0 && info.symmetry_axis_point[2] == 0);
   CHECK(info.num_triangles > 0 && info.num_vertices > 0);
   CHECK(info.diameter > 0.05 && info.diameter < 0.5);
   CHECK(info.bbox_min[2] > -1e-6 && info.bbox_max[2] > 0.05); /* origin at the bottom, z up */

@@ -14,6 +14,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 namespace srp {
 namespace {
@@ -165,6 +166,58 @@ TEST_F(EvalDataset, ShiftedResultsFailTheTightCellsOnly) {
   const auto none = eval::evaluate(dir_, write_csv("none.csv", {}));
   EXPECT_EQ(none.matched, 0);
   EXPECT_NEAR(none.ar, 0.0, 1e-12);
+}
+
+TEST_F(EvalDataset, SymmetrySourcesDecideWhatAFlipScores) {
+  // Every estimate turned end over end (half a turn about its x axis through its box centre). Of
+  // the objects here (mug, plate, cup, can) only the closed can keeps its shape that way: its
+  // mesh says so, its annotation (continuous about z) does not.
+  const Catalog tw = make_tableware();
+  auto rows = gt_results({0, 0, 0});
+  std::map<int, Pose> flip;
+  for (const ObjectModel& o : tw.objects) {
+    Pose f = pose({1, 0, 0}, M_PI, {0, 0, 0});
+    f.translation() = o.bbox.center() - f.linear() * o.bbox.center();
+    flip[o.id] = f;
+  }
+  for (auto& r : rows) r.camera_from_model = r.camera_from_model * flip[r.obj_id];
+  const std::string csv = write_csv("flipped.csv", rows);
+  auto worst = [](const eval::EvalReport& rep, int obj, double eval::InstanceEval::*field) {
+    double w = -1;
+    for (const auto& e : rep.instances)
+      if (e.obj_id == obj) w = std::max(w, e.*field);
+    return w;
+  };
+  const auto annotated = eval::evaluate(dir_, csv);
+  EXPECT_EQ(annotated.symmetries, "annotated");
+  ASSERT_GT(worst(annotated, 6, &eval::InstanceEval::re_deg), 179.0);
+  EXPECT_GT(worst(annotated, 4, &eval::InstanceEval::re_deg), 179.0);
+
+  eval::EvalOptions geometric;
+  geometric.symmetries = eval::EvalOptions::Symmetries::Geometric;
+  const auto found = eval::evaluate(dir_, csv, geometric);
+  EXPECT_EQ(found.symmetries, "geometric (5.0 mm)");
+  EXPECT_EQ(found.object_symmetry.at(6), "continuous + discrete (1)");
+  EXPECT_LT(worst(found, 6, &eval::InstanceEval::re_deg), 1e-3);
+  EXPECT_LT(worst(found, 6, &eval::InstanceEval::te), 1e-5);
+  EXPECT_GT(worst(found, 4, &eval::InstanceEval::re_deg), 179.0);  // the mug's handle
+  EXPECT_GT(found.ar_mssd, annotated.ar_mssd);
+
+  // A file naming the mug's flip as a symmetry: the mug scores as exact, the rest as annotated.
+  const Eigen::Matrix4d m = flip[4].matrix();
+  std::ofstream(dir_ + "/mug_flip.json") << "{\"4\": {\"symmetries_discrete\": [[" << m(0, 0) << "," << m(0, 1) << "," << m(0, 2)
+                                         << "," << m(0, 3) * 1000 << "," << m(1, 0) << "," << m(1, 1) << "," << m(1, 2) << ","
+                                         << m(1, 3) * 1000 << "," << m(2, 0) << "," << m(2, 1) << "," << m(2, 2) << ","
+                                         << m(2, 3) * 1000 << ",0,0,0,1]]}}";
+  eval::EvalOptions file;
+  file.symmetries = eval::EvalOptions::Symmetries::File;
+  file.symmetry_file = dir_ + "/mug_flip.json";
+  const auto from_file = eval::evaluate(dir_, csv, file);
+  EXPECT_LT(worst(from_file, 4, &eval::InstanceEval::re_deg), 1e-3);
+  EXPECT_LT(worst(from_file, 4, &eval::InstanceEval::te), 1e-5);
+  EXPECT_GT(worst(from_file, 6, &eval::InstanceEval::re_deg), 179.0);
+  file.symmetry_file = dir_ + "/no_such_file.json";
+  test::expect_error([&] { eval::evaluate(dir_, csv, file); }, SRP_E_NOT_FOUND, "no_such_file.json");
 }
 
 TEST_F(EvalDataset, BadResultsAndDatasetsNameFileLineAndField) {

@@ -25,14 +25,16 @@ def run(cmd):
     return done.stdout
 
 
-def scores(srp, dataset, csv, subset=()):
-    """`srp eval --json` of csv over dataset (subset: the --scenes / --images flags the CSV was made with)."""
-    report = json.loads(run([srp, "eval", dataset, csv, "--json"] + list(subset)))
+def scores(srp, dataset, csv, subset=(), eval_flags=()):
+    """`srp eval --json` of csv over dataset (subset: the --scenes / --images flags the CSV was made
+    with; eval_flags: more srp eval flags, e.g. --symmetries geometric)."""
+    report = json.loads(run([srp, "eval", dataset, csv, "--json"] + list(subset) + list(eval_flags)))
     return {
         "grid": {"%g cm / %g deg" % (g["dt_m"] * 100, g["dtheta_deg"]): g["recall"] for g in report["grid"]},
         "ar": report["ar"], "ar_mssd": report["ar_mssd"], "ar_mspd": report["ar_mspd"], "ar_vsd": report["ar_vsd"],
         "median_seconds_per_image": report["time_per_image_median_s"],
         "targets": report["targets"], "estimates": report["estimates"], "images": report["images"],
+        "symmetries": report["symmetries"],
     }
 
 

@@ -157,7 +157,7 @@ typedef struct srp_catalog srp_catalog;
 typedef int32_t srp_symmetry;
 #define SRP_SYMMETRY_NONE 0
 #define SRP_SYMMETRY_DISCRETE 1   /* a finite set of object-frame transforms leaves it unchanged */
-#define SRP_SYMMETRY_CONTINUOUS 2 /* any rotation about symmetry_axis through the origin does */
+#define SRP_SYMMETRY_CONTINUOUS 2 /* any rotation about symmetry_axis through symmetry_axis_point */
 
 typedef int32_t srp_support;
 #define SRP_SUPPORT_NONE 0 /* nothing is placed on or in it */
@@ -208,6 +208,8 @@ typedef struct srp_object_info {
   int32_t num_grasps;
   int32_t has_proximity_region; /* 0 or 1 */
   int32_t num_lods;             /* simplified meshes, finest first */
+  double symmetry_axis_point[3]; /* a point on the continuous axis (object frame, metres; BOP's
+                                  * "offset"); 0 0 0 for catalog JSON axes (through the origin) */
 } srp_object_info;
 
 /* Set out->struct_size = sizeof(srp_object_info) before the call. index in [0, count). */

@@ -15,6 +15,10 @@
 
 namespace srp {
 
+// The JSON document in a file. SRP_E_NOT_FOUND (cannot open), SRP_E_IO (read failed),
+// SRP_E_FORMAT ("PATH: malformed JSON at byte N: ..."; numbers out of a double's range too).
+nlohmann::json read_json_file(const std::string& path);
+
 // %g formatting for messages.
 inline std::string format_number(double v) {
   char buf[32];

@@ -2,11 +2,11 @@
 #include "model/bop_symmetries.hpp"
 
 #include "core/error.hpp"
+#include "core/json_reader.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 namespace srp {
 
@@ -102,18 +102,7 @@ json bop_symmetry_fields(const ObjectModel& o) {
 }
 
 std::vector<std::pair<int, json>> read_models_info(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(SRP_E_NOT_FOUND, path + ": cannot open for reading");
-  std::stringstream text;
-  text << in.rdbuf();
-  json root;
-  try {
-    root = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    fail(SRP_E_FORMAT, path + ": malformed JSON at byte " + std::to_string(e.byte) + ": " + e.what());
-  } catch (const json::exception& e) {  // out_of_range: a number such as 1e999 overflows a double
-    fail(SRP_E_FORMAT, path + ": malformed JSON: " + e.what());
-  }
+  const json root = read_json_file(path);
   if (!root.is_object()) fail(SRP_E_FORMAT, path + ": expected an object keyed by object id");
   // JSON object keys sort as strings ("10" < "5"); the entries come back in numeric order.
   std::vector<std::pair<int, json>> out;

@@ -10,9 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 namespace srp {
 
@@ -119,19 +117,7 @@ Catalog load_catalog_json(const std::string& json_path, const CatalogOptions& op
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(json_path, ec)) fail(SRP_E_NOT_FOUND, json_path + ": no such catalog file");
-  std::ifstream in(json_path, std::ios::binary);
-  if (!in) fail(SRP_E_IO, json_path + ": cannot open for reading");
-  std::stringstream text;
-  text << in.rdbuf();
-  if (in.bad()) fail(SRP_E_IO, json_path + ": read failed");
-  json root;
-  try {
-    root = json::parse(text.str());
-  } catch (const json::parse_error& e) {
-    fail(SRP_E_FORMAT, json_path + ": malformed JSON at byte " + std::to_string(e.byte) + ": " + e.what());
-  } catch (const json::exception& e) {  // out_of_range: a number such as 1e999 overflows a double
-    fail(SRP_E_FORMAT, json_path + ": malformed JSON: " + e.what());
-  }
+  const json root = read_json_file(json_path);
 
   const Reader rd(json_path);
   if (!root.is_object()) rd.error("(root)", std::string("expected an object (got ") + root.type_name() + ")");

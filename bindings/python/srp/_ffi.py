@@ -173,7 +173,8 @@ class srp_object_info(Structure):
                 ("symmetry_axis", c_double * 3), ("num_symmetries", c_int32),
                 ("support", srp_support), ("num_vertices", c_int32), ("num_triangles", c_int32),
                 ("bbox_min", c_double * 3), ("bbox_max", c_double * 3), ("diameter", c_double),
-                ("num_grasps", c_int32), ("has_proximity_region", c_int32), ("num_lods", c_int32)]
+                ("num_grasps", c_int32), ("has_proximity_region", c_int32), ("num_lods", c_int32),
+                ("symmetry_axis_point", c_double * 3)]
 
 
 class srp_placement(Structure):

@@ -172,6 +172,7 @@ c_structs! {
         pub num_symmetries: i32, pub support: srp_support, pub num_vertices: i32,
         pub num_triangles: i32, pub bbox_min: [f64; 3], pub bbox_max: [f64; 3],
         pub diameter: f64, pub num_grasps: i32, pub has_proximity_region: i32, pub num_lods: i32,
+        pub symmetry_axis_point: [f64; 3],
     }
     pub struct srp_placement { pub object_id: i32, pub camera_from_object: srp_pose, }
     pub struct srp_render_options {

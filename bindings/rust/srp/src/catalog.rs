@@ -48,6 +48,7 @@ pub struct ObjectInfo {
     pub num_grasps: i32,
     pub has_proximity_region: bool,
     pub num_lods: i32,
+    pub symmetry_axis_point: [f64; 3],
 }
 
 /// srp_tableware_write without loading: the built-in tableware (PLY + catalog.json) into `dir`.
@@ -111,6 +112,7 @@ impl Catalog {
             num_grasps: o.num_grasps,
             has_proximity_region: o.has_proximity_region != 0,
             num_lods: o.num_lods,
+            symmetry_axis_point: o.symmetry_axis_point,
         })
     }
 
