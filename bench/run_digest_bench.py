@@ -57,6 +57,7 @@ def main():
     baseline = os.path.join(args.build, "bin", "srp_baseline")
     have_baselines = os.access(baseline, os.X_OK)
     work = args.work or tempfile.mkdtemp(prefix="srp-digest-bench-")
+    os.makedirs(work, exist_ok=True)
     seed = ["--seed", str(args.seed)]
     out = {"seed": args.seed, "work": work, "baselines": "run" if have_baselines else
            "not built (configure with -DSRP_BUILD_BASELINES=ON)"}

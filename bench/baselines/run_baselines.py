@@ -54,6 +54,7 @@ def main():
         if not os.access(tool, os.X_OK):
             sys.exit("%s: missing (build with -DSRP_BUILD_BASELINES=ON)" % tool)
     work = args.work or tempfile.mkdtemp(prefix="srp-baselines-")
+    os.makedirs(work, exist_ok=True)
     out = {"seed": args.seed, "work": work}
     for name in args.sets.split(","):
         dataset = os.path.join(work, name)
