@@ -42,7 +42,12 @@ if(TARGET c_abuse_test)
   file(GLOB SRP_ABUSE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/abuse/*.c)
   target_sources(c_abuse_test PRIVATE ${SRP_ABUSE_SOURCES})
   target_include_directories(c_abuse_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(c_abuse_test PRIVATE SRP_PUBLIC_HEADER="${CMAKE_SOURCE_DIR}/include/srp/srp.h"
+  file(GLOB SRP_PUBLIC_HEADER_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/include/srp/*.h)
+  set(SRP_PUBLIC_HEADER_LIST "")
+  foreach(h ${SRP_PUBLIC_HEADER_FILES})
+    string(APPEND SRP_PUBLIC_HEADER_LIST "\"${h}\",")
+  endforeach()
+  target_compile_definitions(c_abuse_test PRIVATE "SRP_PUBLIC_HEADERS=${SRP_PUBLIC_HEADER_LIST}"
                                                   SRP_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 endif()
 # test_concurrency drives the C ABI (libsrp.so) from several threads; the log-sink case uses the

@@ -88,6 +88,7 @@ GeometricSymmetries find_geometric_symmetries(const Mesh& mesh, const SymmetrySe
   if (mesh.triangles.empty()) fail(SRP_E_INVALID_ARG, "mesh: no triangles");
   if (!(options.tolerance > 0)) fail(SRP_E_INVALID_ARG, "tolerance: must be > 0");
   if (options.samples < 10) fail(SRP_E_INVALID_ARG, "samples: must be >= 10");
+  if (options.dense_samples < 100) fail(SRP_E_INVALID_ARG, "dense_samples: must be >= 100");
   const std::vector<Eigen::Vector3d> samples = surface_samples(mesh, options.samples, 0x5E77E7ull);
   // ICP runs on a quarter of the samples; the deviation is measured on all of them.
   std::vector<Eigen::Vector3d> icp_samples;
@@ -157,9 +158,11 @@ GeometricSymmetries find_geometric_symmetries(const Mesh& mesh, const SymmetrySe
       const Pose& last = out.tests.back().transform;
       out.axis = rotation_axis(last.linear());
       if (out.axis.dot(a.dir) < 0) out.axis = -out.axis;
-      // A point on the axis: the fixed point of the turn nearest the box centre.
-      const Eigen::Matrix3d m = Eigen::Matrix3d::Identity() - last.linear();
-      const Eigen::Vector3d p = m.completeOrthogonalDecomposition().solve(last.translation());
+      // A point on the axis: the turn's fixed line, (I - R) p = t off the axis (I - R + a a^T is
+      // invertible for a turn that is not the identity), moved along it next to the box centre.
+      const Eigen::Matrix3d aa = out.axis * out.axis.transpose();
+      const Eigen::Vector3d t_off = last.translation() - aa * last.translation();
+      const Eigen::Vector3d p = (Eigen::Matrix3d::Identity() - last.linear() + aa).inverse() * t_off;
       out.axis_point = p + out.axis * out.axis.dot(centre - p);
       out.tests.push_back({"continuous about the " + a.name, last, worst, true});
       break;
@@ -193,7 +196,8 @@ GeometricSymmetries find_geometric_symmetries(const Mesh& mesh, const SymmetrySe
   }
   for (size_t i = 0; i < found.size(); ++i)
     for (size_t j = 0; j < found.size(); ++j) {
-      if (found.size() >= 48) break;  // the largest finite rotation group of a solid
+      // No finite rotation group with n <= 6 is larger than the icosahedral one (60 with the identity).
+      if (found.size() >= 59) break;
       const Pose cand = found[i] * found[j];
       if (known(cand)) continue;
       const SymmetryTest t = test("composition", cand);

@@ -68,6 +68,10 @@ SurfaceDistance::SurfaceDistance(const Mesh& mesh, double cell, int dense_sample
   Eigen::Vector3d hi = vertex(mesh, 0);
   lo_ = hi;
   for (uint32_t i = 0; i < mesh.vertices.size(); ++i) lo_ = lo_.cwiseMin(vertex(mesh, i)), hi = hi.cwiseMax(vertex(mesh, i));
+  // At most kMaxCellsPerAxis cells along the longest side (memory stays bounded for a large mesh
+  // or a tiny tolerance); a larger cell only widens the range where distance() is exact.
+  constexpr double kMaxCellsPerAxis = 160;
+  cell_ = cell = std::max(cell, (hi - lo_).maxCoeff() / kMaxCellsPerAxis);
   lo_ -= Eigen::Vector3d::Constant(cell);
   for (int k = 0; k < 3; ++k) dims_[k] = std::max(1, int(std::ceil((hi[k] - lo_[k]) / cell)) + 2);
   const size_t cells = size_t(dims_[0]) * size_t(dims_[1]) * size_t(dims_[2]);

@@ -20,7 +20,8 @@ std::vector<Eigen::Vector3d> surface_samples(const Mesh& mesh, int count, uint64
 
 class SurfaceDistance {
  public:
-  // `cell`: the grid's cell size (metres), the distance up to which distance() is exact.
+  // `cell`: the grid's cell size (metres), the distance up to which distance() is exact (raised to
+  // 1/160 of the mesh's longest side when smaller).
   SurfaceDistance(const Mesh& mesh, double cell, int dense_samples);
 
   // The nearest point of the dense sample within two cells (on_surface; p itself when none) and

@@ -1,8 +1,8 @@
 /* The abuse suite's harness (abuse.h): recording, checks, pokes, fixtures, header coverage. */
 #include "abuse.h"
 
-#ifndef SRP_PUBLIC_HEADER
-#error "SRP_PUBLIC_HEADER (the path of include/srp/srp.h) must be defined by the build"
+#ifndef SRP_PUBLIC_HEADERS
+#error "SRP_PUBLIC_HEADERS (the paths of include/srp/*.h, as string literals) must be defined by the build"
 #endif
 #ifndef SRP_DATA_DIR
 #error "SRP_DATA_DIR (the repository's data/ folder) must be defined by the build"
@@ -253,17 +253,20 @@ void free_fixtures(void) {
 }
 
 /* ---- coverage of the header --------------------------------------------------------------------- */
-/* Every "SRP_API <type> srp_name(" declaration of the header must have been recorded. */
+/* Every "SRP_API <type> srp_name(" declaration of the public headers must have been recorded. */
 void check_header_coverage(void) {
-  FILE *f = fopen(SRP_PUBLIC_HEADER, "rb");
+  static const char *const headers[] = {SRP_PUBLIC_HEADERS};
   static char text[1 << 20];
-  size_t len;
+  size_t len = 0, h;
   const char *at;
   int declared = 0, missing = 0;
-  CHECK(f != NULL);
-  if (!f) return;
-  len = fread(text, 1, sizeof text - 1, f);
-  fclose(f);
+  for (h = 0; h < sizeof headers / sizeof headers[0]; ++h) {
+    FILE *f = fopen(headers[h], "rb");
+    CHECK(f != NULL);
+    if (!f) return;
+    len += fread(text + len, 1, sizeof text - 1 - len, f);
+    fclose(f);
+  }
   text[len] = '\0';
   for (at = strstr(text, "SRP_API "); at; at = strstr(at + 1, "SRP_API ")) {
     const char *end = at + strcspn(at, ";{");

@@ -21,7 +21,7 @@ import re
 import sys
 
 ROOT = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parents[2])
-HEADER = ROOT / "include/srp/srp.h"
+HEADER = ROOT / "include/srp/srp.h"  # with the sub-headers it includes (public_header_text)
 PY_FFI = ROOT / "bindings/python/srp/_ffi.py"
 PY_PKG = ROOT / "bindings/python/srp"
 RS_SYS = ROOT / "bindings/rust/srp-sys/src/lib.rs"
@@ -32,6 +32,15 @@ C_SCALARS = {"int32_t": "i32", "uint32_t": "u32", "int64_t": "i64", "uint64_t": 
              "int": "i32"}
 RS_SCALARS = {"i32": "i32", "u32": "u32", "i64": "i64", "u64": "u64", "usize": "usize", "f64": "f64",
               "f32": "f32", "u8": "u8", "i8": "i8", "c_char": "char", "c_void": "void", "c_int": "i32"}
+
+
+def public_header_text():
+    """srp.h followed by each sub-header it includes as "srp/NAME.h", in that order."""
+    text = HEADER.read_text()
+    parts = [text]
+    for name in re.findall(r'^#include "srp/([a-z_]+\.h)"', text, re.M):
+        parts.append((HEADER.parent / name).read_text())
+    return "\n".join(parts)
 
 
 def signature(ret, args):
@@ -309,7 +318,7 @@ def versions(h):
 
 
 def main():
-    h = Header(HEADER.read_text())
+    h = Header(public_header_text())
     if not h.functions or not h.structs:
         print("check_bindings: parsed nothing from %s" % HEADER)
         return 1

@@ -4,8 +4,8 @@
 //! default paths. The folder is passed on to dependents as DEP_SRP_LIB_DIR and as an rpath for this
 //! package's tests.
 //!
-//! Layout tests: the struct names and fields of the header (SRP_INCLUDE_DIR/srp/srp.h, default
-//! ../../../include) are read, a C program printing their sizeof/alignof/offsetof is compiled with
+//! Layout tests: the struct names and fields of the header (SRP_INCLUDE_DIR/srp/srp.h and the
+//! sub-headers it includes, default ../../../include) are read, a C program printing their sizeof/alignof/offsetof is compiled with
 //! the system C compiler ($CC or cc) and run, and its output becomes OUT_DIR/layout_tests.rs.
 use std::env;
 use std::fmt::Write as _;
@@ -94,12 +94,30 @@ const RUST_KEYWORDS: &[&str] = &[
     "final", "macro", "override", "priv", "typeof", "unsized", "virtual", "yield", "try", "gen",
 ];
 
+/// srp.h followed by each sub-header it includes as "srp/NAME.h", in that order.
+fn public_header_text(header: &Path) -> Result<String, String> {
+    let read = |p: &Path| {
+        println!("cargo:rerun-if-changed={}", p.display());
+        fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))
+    };
+    let mut text = read(header)?;
+    let subs: Vec<String> = text
+        .lines()
+        .filter_map(|l| l.strip_prefix("#include \"srp/"))
+        .filter_map(|rest| rest.split('"').next().map(str::to_string))
+        .collect();
+    for name in subs {
+        text.push('\n');
+        text.push_str(&read(&header.with_file_name(&name))?);
+    }
+    Ok(text)
+}
+
 fn layout_tests(out: &Path) -> Result<String, String> {
     let manifest = PathBuf::from(env::var("CARGO_MANIFEST_DIR").unwrap());
     let include = env::var("SRP_INCLUDE_DIR").map(PathBuf::from).unwrap_or_else(|_| manifest.join("../../../include"));
     let header = include.join("srp/srp.h");
-    println!("cargo:rerun-if-changed={}", header.display());
-    let text = fs::read_to_string(&header).map_err(|e| format!("{}: {e}", header.display()))?;
+    let text = public_header_text(&header)?;
     let structs = header_structs(&text);
     if structs.is_empty() {
         return Err(format!("no structs found in {}", header.display()));
