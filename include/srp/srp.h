@@ -309,13 +309,13 @@ SRP_API srp_status srp_scene_intrinsics(const srp_scene *scene, srp_intrinsics *
 SRP_API srp_status srp_scene_to_json(const srp_scene *scene, char *buf, size_t capacity, size_t *needed);
 SRP_API srp_status srp_scene_save_json(const srp_scene *scene, const char *path);
 
-#ifdef __cplusplus
-}
-#endif
-
-/* The rest of the ABI, one sub-header per stage (each includes this file first). */
+/* The rest of the ABI, one sub-header per stage, in order (inside this extern "C" block). */
 #include "srp/srp_plan.h"     /* scene graphs, PDDL, robots, task planning, motion of plans */
 #include "srp/srp_perceive.h" /* srp_estimate (DIGEST), the LINEMOD detector */
 #include "srp/srp_execute.h"  /* srp_execute, the simulated robot */
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SRP_SRP_H */

@@ -1,8 +1,9 @@
 /*
  * libsrp — execution: srp_execute over a controller, and the simulated robot.
  *
- * Part of the public C ABI: include <srp/srp.h>, which includes this sub-header after the core
- * declarations and the sub-headers before it (the conventions are at the top of srp.h).
+ * Part of the public C ABI: include <srp/srp.h>, which includes this sub-header (inside its
+ * extern "C" block) after the core declarations and the sub-headers before it; the conventions
+ * are at the top of srp.h.
  * It uses the types of srp_plan.h and srp_perceive.h.
  */
 #ifndef SRP_SRP_EXECUTE_H
@@ -10,10 +11,6 @@
 
 #ifndef SRP_SRP_H
 #error "include <srp/srp.h>: it includes this sub-header, in order"
-#endif
-
-#ifdef __cplusplus
-extern "C" {
 #endif
 
 /* ---------------------------------------------------------------------------------------------
@@ -119,9 +116,5 @@ SRP_API void srp_sim_robot_destroy(srp_sim_robot *sim);
 SRP_API srp_status srp_sim_robot_controller(srp_sim_robot *sim, srp_controller *out);
 /* A new scene handle with the simulator's true scene now (the head camera's frame). */
 SRP_API srp_status srp_sim_robot_scene(const srp_sim_robot *sim, srp_scene **out);
-
-#ifdef __cplusplus
-}
-#endif
 
 #endif /* SRP_SRP_EXECUTE_H */

@@ -1,18 +1,15 @@
 /*
  * libsrp — perception: srp_estimate (DIGEST) and the built-in LINEMOD detector.
  *
- * Part of the public C ABI: include <srp/srp.h>, which includes this sub-header after the core
- * declarations and the sub-headers before it (the conventions are at the top of srp.h).
+ * Part of the public C ABI: include <srp/srp.h>, which includes this sub-header (inside its
+ * extern "C" block) after the core declarations and the sub-headers before it; the conventions
+ * are at the top of srp.h.
  */
 #ifndef SRP_SRP_PERCEIVE_H
 #define SRP_SRP_PERCEIVE_H
 
 #ifndef SRP_SRP_H
 #error "include <srp/srp.h>: it includes this sub-header, in order"
-#endif
-
-#ifdef __cplusplus
-extern "C" {
 #endif
 
 /* ---------------------------------------------------------------------------------------------
@@ -169,9 +166,5 @@ SRP_API srp_status srp_detect(const srp_detector *detector, const srp_catalog *c
 SRP_API srp_status srp_detections_get(const srp_detections *detections, const srp_detection **out_array,
                                       size_t *out_count);
 SRP_API void srp_detections_destroy(srp_detections *detections);
-
-#ifdef __cplusplus
-}
-#endif
 
 #endif /* SRP_SRP_PERCEIVE_H */

@@ -1,18 +1,15 @@
 /*
  * libsrp — scene graphs, PDDL, robots, task planning and the motion of plans.
  *
- * Part of the public C ABI: include <srp/srp.h>, which includes this sub-header after the core
- * declarations and the sub-headers before it (the conventions are at the top of srp.h).
+ * Part of the public C ABI: include <srp/srp.h>, which includes this sub-header (inside its
+ * extern "C" block) after the core declarations and the sub-headers before it; the conventions
+ * are at the top of srp.h.
  */
 #ifndef SRP_SRP_PLAN_H
 #define SRP_SRP_PLAN_H
 
 #ifndef SRP_SRP_H
 #error "include <srp/srp.h>: it includes this sub-header, in order"
-#endif
-
-#ifdef __cplusplus
-extern "C" {
 #endif
 
 /* ---------------------------------------------------------------------------------------------
@@ -323,9 +320,5 @@ SRP_API srp_status srp_task_plan_segment_points(const srp_task_plan *plan, int32
                                                 int32_t capacity_points);
 /* How many task-level replans the motion needed. */
 SRP_API srp_status srp_task_plan_replans(const srp_task_plan *plan, int32_t *out);
-
-#ifdef __cplusplus
-}
-#endif
 
 #endif /* SRP_SRP_PLAN_H */
