@@ -24,11 +24,10 @@ int cmd_symmetries(int argc, char** argv) {
   for (ObjectModel& o : catalog.objects) {
     const GeometricSymmetries found = find_geometric_symmetries(o.mesh, options);
     apply_symmetries(found, o);
-    std::string what = found.continuous ? "continuous axis (" + std::to_string(found.axis.x()).substr(0, 5) + ", " +
-                                              std::to_string(found.axis.y()).substr(0, 5) + ", " +
-                                              std::to_string(found.axis.z()).substr(0, 5) + ")"
-                                        : std::string("no continuous axis");
-    std::printf("%4d %-24s %s, %zu discrete turn(s)\n", o.id, o.name.c_str(), what.c_str(), found.discrete.size());
+    char what[80] = "no continuous axis";
+    if (found.continuous)
+      std::snprintf(what, sizeof what, "continuous axis (%.3f, %.3f, %.3f)", found.axis.x(), found.axis.y(), found.axis.z());
+    std::printf("%4d %-24s %s, %zu discrete turn(s)\n", o.id, o.name.c_str(), what, found.discrete.size());
     if (args.has("tests"))
       for (const SymmetryTest& t : found.tests)
         std::printf("       %-52s deviation %6.2f mm %s\n", t.name.c_str(), t.deviation * 1000, t.accepted ? "yes" : "");

@@ -75,6 +75,30 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
+// Replaces the models' annotated symmetries as the options say; returns the report's description.
+std::string apply_symmetry_source(const EvalOptions& options, Catalog& catalog) {
+  if (options.symmetries == EvalOptions::Symmetries::File) {
+    apply_symmetry_file(options.symmetry_file, catalog);
+    return "file " + options.symmetry_file;
+  }
+  if (options.symmetries == EvalOptions::Symmetries::Geometric) {
+    SymmetrySearchOptions so;
+    so.tolerance = options.symmetry_tolerance;
+    for (ObjectModel& o : catalog.objects) apply_symmetries(find_geometric_symmetries(o.mesh, so), o);
+    char text[64];
+    std::snprintf(text, sizeof text, "geometric (%.1f mm)", options.symmetry_tolerance * 1000);
+    return text;
+  }
+  return "annotated";
+}
+
+// "none", "discrete (N)", "continuous" or "continuous + discrete (N)".
+std::string describe_symmetry(const ObjectModel& o) {
+  const std::string discrete = "discrete (" + std::to_string(o.symmetries.size()) + ")";
+  if (o.symmetry == Symmetry::Continuous) return o.symmetries.empty() ? "continuous" : "continuous + " + discrete;
+  return o.symmetries.empty() ? "none" : discrete;
+}
+
 }  // namespace
 
 EvalReport evaluate(const std::string& dataset_dir, const std::string& results_csv, const EvalOptions& options) {
@@ -85,20 +109,8 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
   copts.lod_triangles.clear();  // evaluation uses the full meshes only
   Catalog catalog = load_bop_models(find_models_dir(root), copts);
   EvalReport report;
-  if (options.symmetries == EvalOptions::Symmetries::File) {
-    apply_symmetry_file(options.symmetry_file, catalog);
-    report.symmetries = "file " + options.symmetry_file;
-  } else if (options.symmetries == EvalOptions::Symmetries::Geometric) {
-    SymmetrySearchOptions so;
-    so.tolerance = options.symmetry_tolerance;
-    for (ObjectModel& o : catalog.objects) apply_symmetries(find_geometric_symmetries(o.mesh, so), o);
-    char text[64];
-    std::snprintf(text, sizeof text, "geometric (%.1f mm)", options.symmetry_tolerance * 1000);
-    report.symmetries = text;
-  }
-  for (const ObjectModel& o : catalog.objects)
-    report.object_symmetry[o.id] = o.symmetry == Symmetry::Continuous ? "continuous" + std::string(o.symmetries.empty() ? "" : " + discrete (" + std::to_string(o.symmetries.size()) + ")")
-                                   : o.symmetries.empty() ? "none" : "discrete (" + std::to_string(o.symmetries.size()) + ")";
+  report.symmetries = apply_symmetry_source(options, catalog);
+  for (const ObjectModel& o : catalog.objects) report.object_symmetry[o.id] = describe_symmetry(o);
 
   // ---- the dataset's images ---------------------------------------------------------------------
   std::map<std::pair<int, int>, ImageData> images;

@@ -18,6 +18,7 @@ namespace srp {
 // the same seed). SRP_E_INVALID_ARG when the triangles have no area.
 std::vector<Eigen::Vector3d> surface_samples(const Mesh& mesh, int count, uint64_t seed);
 
+// One thread at a time: distance() marks the triangles it has tested with a per-query stamp.
 class SurfaceDistance {
  public:
   // `cell`: the grid's cell size (metres), the distance up to which distance() is exact (raised to
