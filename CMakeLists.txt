@@ -216,8 +216,19 @@ if((SRP_SANITIZE OR SRP_TSAN) AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   set_target_properties(srp PROPERTIES LINK_OPTIONS "${srp_link_options}")
 endif()
 if(SRP_FUZZ)
-  # Coverage instrumentation for everything a fuzzer reaches; the fuzzers link -fsanitize=fuzzer.
-  target_compile_options(srp_internal PRIVATE -fsanitize=fuzzer-no-link)
+  # Coverage instrumentation for what the fuzzers reach: the C ABI and the parsers with what they
+  # fill in (core, io, model, scene, task, the detections reader, the robot description). The
+  # compute kernels no fuzzer input gets to (rendering, the particle filter and detector, IK and
+  # planning, evaluation, the simulator, the symmetry search) stay uninstrumented: coverage
+  # callbacks on every comparison of their inner loops slow the ASan test run and guide no fuzzer.
+  # The fuzzers themselves link -fsanitize=fuzzer.
+  set(SRP_FUZZ_REACHED_SOURCES ${SRP_INTERNAL_SOURCES})
+  list(FILTER SRP_FUZZ_REACHED_SOURCES EXCLUDE REGEX
+       "/src/(render|perceive|motion|eval|sim|execute)/|/src/model/(geometric_symmetry|surface_distance|mesh_bvh)\\.cpp$")
+  list(APPEND SRP_FUZZ_REACHED_SOURCES ${CMAKE_SOURCE_DIR}/src/perceive/detections.cpp
+       ${CMAKE_SOURCE_DIR}/src/motion/robot_model.cpp ${CMAKE_SOURCE_DIR}/src/motion/robot_config.cpp
+       ${CMAKE_SOURCE_DIR}/src/motion/kinematics.cpp)
+  set_source_files_properties(${SRP_FUZZ_REACHED_SOURCES} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
   target_compile_options(srp PRIVATE -fsanitize=fuzzer-no-link)
   add_subdirectory(tests/fuzz)
 endif()

@@ -3,7 +3,10 @@
 #include "core/error.hpp"
 #include "model/tableware.hpp"
 #include "perceive/estimator.hpp"
+#include "perceive/likelihood.hpp"
+#include "perceive/particle_filter.hpp"
 #include "perceive/synthetic_scene.hpp"
+#include "render/cpu_rasterizer.hpp"
 
 #include "support/perceive_fixtures.hpp"
 
@@ -135,6 +138,55 @@ TEST(PerceiveEstimate, WrongLabelCandidateLosesTheRanking) {
   const double other = r.hypotheses[size_t(1 - r.best_hypothesis)].cost;
   std::printf("right label d = %.5f m, wrong label d = %.5f m\n", right, other);
   EXPECT_LT(right, other * 0.8);
+}
+
+TEST(PerceiveEstimate, TurnCheckNeverLeavesAPoseTheWiderRoiLikesLess) {
+  // The mug with its handle to one side, detected by a box around its body only (the intersection
+  // of its visible boxes with the handle right and left): the filter's ROI barely sees the handle.
+  // The turn check may only replace the filter's pose by one that explains the wider ROI (the box
+  // grown by 30 %, at 128 px, as in FilterSettings) better, and never moves the body.
+  const Camera cam = test_camera();
+  const Pose cft = camera_from_table_looking_down(0.8, 50);
+  const SyntheticFrame f = render_synthetic_frame(tableware(), {on_table(4, 0.0, 0.0, 0)}, cam, cft, 0.001, 0.0, 3);
+  const SyntheticFrame mirrored = render_synthetic_frame(tableware(), {on_table(4, 0.0, 0.0, 180)}, cam, cft, 0.001, 0.0, 3);
+  ASSERT_EQ(f.detections.size(), 1u);
+  ASSERT_EQ(mirrored.detections.size(), 1u);
+  const Box a = f.detections[0].box, b = mirrored.detections[0].box;
+  std::vector<Detection> body = f.detections;
+  body[0].box.x = std::max(a.x, b.x);
+  body[0].box.w = std::min(a.x + a.w, b.x + b.w) - body[0].box.x;
+  ASSERT_LT(body[0].box.w, a.w * 0.9) << "the handle should widen the box by more than 10 %";
+  const FilterSettings defaults;
+  const Box roi = grow_box(body[0].box, defaults.turn_check_margin, f.depth.width, f.depth.height);
+  int w = 0, h = 0;
+  roi_resolution(roi, defaults.turn_check_side, w, h);
+  const RoiView view = make_roi_view(f.depth, cam, roi, w, h);
+  auto wide_cost = [&](const Pose& pose) {
+    std::vector<float> rendered(view.size());
+    plane_depth(view.camera, cft, rendered.data());
+    RenderItem item;
+    item.mesh = &tableware().find(4)->mesh_at_lod(1);
+    item.camera_from_object = pose.cast<float>();
+    Rasterizer().rasterize(view.camera, &item, 1, rendered.data(), nullptr);
+    return roi_cost(view, rendered.data(), {});
+  };
+  double cost[2] = {0, 0};
+  for (const bool check : {false, true}) {
+    EstimateOptions o = small_budget();
+    o.particles = 300;
+    o.iterations = 300;
+    o.turn_check = check;
+    o.camera_from_table = cft;  // the plane the wider ROI's d is taken against here
+    const EstimateResult r = estimate_scene(f.depth, cam, tableware(), body, 1, o);
+    ASSERT_EQ(r.scene.objects.size(), 1u);
+    const Pose& pose = r.scene.objects[0].camera_from_object;
+    const PoseError e = pose_error(*tableware().find(4), pose, f.truth.objects[0].camera_from_object);
+    cost[check] = wide_cost(pose);
+    std::printf("turn check %s: dt = %.1f mm, dr = %.1f deg, d on the wider ROI %.5f (GT %.5f)\n", check ? "on " : "off",
+                e.translation * 1000, e.rotation / kDeg, cost[check], wide_cost(f.truth.objects[0].camera_from_object));
+    EXPECT_LT(e.translation, 0.01);
+  }
+  EXPECT_LE(cost[1], cost[0]);
 }
 
 TEST(PerceiveEstimate, SameResultWithOneAndTwoThreadsAndSharedPrefixes) {

@@ -31,7 +31,7 @@ const char* kUsage =
     "           [--mode 6dof|3dof] [--particles P] [--iterations I] [--seed S] [--threads T]\n"
     "           [--budget SECONDS] [--fine-particles P] [--roi-side PX] [--coarse-roi-side PX]\n"
     "           [--coarse-lod K] [--coarse-fraction F] [--fine-lod K]\n"
-    "           [--config default|reference] [--renderer cpu|osmesa] [--full-frame]\n"
+    "           [--config default|reference] [--renderer cpu|osmesa] [--full-frame] [--no-turn-check]\n"
     "                                        DIGEST on one frame: poses printed, scene JSON, overlay\n"
     "  bench DATASET [--out RESULTS.csv] [--detections FILE | --detector linemod [detector opts]\n"
     "        [--extra-detections E]] [--scenes N] [--images K] [estimate opts]\n"

@@ -178,7 +178,7 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
     for (size_t g = 0; g < img.gt.size(); ++g) {
       inst[g].scene_id = key.first, inst[g].im_id = key.second, inst[g].obj_id = img.gt[g].obj_id;
       inst[g].gt_index = int(g);
-      inst[g].visib_fract = img.info[g].visib_fract;
+      inst[g].visib_fract = img.info[g].visib_fract_known ? img.info[g].visib_fract : -1.0;
       inst[g].diameter = catalog.find(img.gt[g].obj_id)->diameter;
     }
     const auto it = by_image.find(key);
@@ -341,7 +341,7 @@ nlohmann::json report_to_json(const EvalReport& r, bool per_instance) {
     json list = json::array();
     for (const auto& e : r.instances) {
       json i = {{"scene_id", e.scene_id}, {"im_id", e.im_id}, {"obj_id", e.obj_id}, {"gt_index", e.gt_index},
-                {"visib_fract", e.visib_fract}, {"matched", e.matched}};
+                {"visib_fract", e.visib_fract >= 0 ? json(e.visib_fract) : json()}, {"matched", e.matched}};
       if (e.matched) {
         i["te_m"] = e.te, i["re_deg"] = e.re_deg, i["mssd_m"] = e.mssd, i["mspd_px"] = e.mspd, i["vsd"] = e.vsd;
         i["score"] = e.score;

@@ -39,7 +39,7 @@ struct EvalOptions {
 
 struct InstanceEval {
   int scene_id = 0, im_id = 0, obj_id = 0, gt_index = 0;
-  double visib_fract = 0;
+  double visib_fract = -1;  // -1 (JSON null) when the dataset gives neither it nor the pixel counts
   bool matched = false;
   double score = 0;
   double te = -1, re_deg = -1;  // -1 when unmatched

@@ -129,6 +129,7 @@ EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, con
   fs.fine_lod = options.fine_lod;
   fs.backend = options.render_backend;
   fs.full_frame = options.full_frame;
+  fs.turn_check = options.turn_check;
   const int k_obj = int(hyps.front().size());
   fs.iterations = std::max(1, options.iterations / k_obj);
   std::optional<Pose> table = options.camera_from_table;

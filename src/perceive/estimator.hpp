@@ -59,6 +59,11 @@ struct EstimateOptions {
   // from 3.54 to 2.16 s per clutter-6dof image (README "DIGEST configurations").
   int fine_particles = 250;
   int fine_lod = 1;                // mesh level of the fine stage and of the fixed objects
+  // 6-DoF: at the end of each object's filter, its pose turned about its axes in 30° steps is
+  // judged on a wider ROI (particle_filter.hpp). On ycbv-dev's 60 frames it took recall within
+  // 2 cm / 20° (geometric symmetries) from 73.8 / 73.5 / 66.9 % to 76.9 / 79.2 / 73.5 % (seeds
+  // 1 / 2 / 3) for 1-3 % more time (README "Symmetries").
+  bool turn_check = true;
   // How d is computed (particle_filter.hpp): the CPU rasterizer or OSMesa, into the ROI over a
   // background composited once (fast) or the whole frame with every fixed object per particle.
   RenderBackend render_backend = RenderBackend::Cpu;

@@ -63,6 +63,21 @@ Level make_level(const DepthImage& depth, const Camera& camera, const Box& roi, 
   return lv;
 }
 
+// The area-weighted centroid of a mesh's surface (object frame): a point on a curved object's
+// body, where its bounding box's centre may lie outside it (a banana's).
+Eigen::Vector3d surface_centroid(const Mesh& mesh) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double area = 0;
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d a = mesh.vertices[t[0]].cast<double>(), b = mesh.vertices[t[1]].cast<double>(),
+                          c = mesh.vertices[t[2]].cast<double>();
+    const double w = 0.5 * (b - a).cross(c - a).norm();
+    sum += w * (a + b + c) / 3.0;
+    area += w;
+  }
+  return area > 0 ? Eigen::Vector3d(sum / area) : mesh.bounds().center();
+}
+
 }  // namespace
 
 ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, const ObjectModel& model,
@@ -211,6 +226,7 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
   std::vector<uint32_t> pick(np);
   ObjectEstimate best;
   best.cost = INFINITY;
+  Particle best_particle;
 
   // d of one particle at a level: rendered over the level's background in the scratch's buffer.
   // Full frame: the whole scene drawn over the table plane, then the ROI's rows copied out.
@@ -273,6 +289,7 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     if (it >= n_coarse && cost[jbest] < best.cost) {
       best.cost = cost[jbest];
       best.camera_from_object = to_pose(cur[jbest]);
+      best_particle = cur[jbest];
     }
     if (it + 1 == n_iter) break;
     // Tempered weights: the largest lambda_t <= lambda whose effective sample size stays above
@@ -311,6 +328,86 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
       u += stepw;
     }
     for (size_t j = 0; j < n_next; ++j) parents[j] = cur[pick[j]];
+  }
+  // ---- Turn check (6-DoF): the best pose against its turned alternatives on a wider ROI. -----------
+  if (!s.three_dof && s.turn_check && std::isfinite(best.cost)) {
+    const Box wide_roi = grow_box(candidate.box, s.turn_check_margin, depth.width, depth.height);
+    const int wide_side = s.full_frame ? std::max(wide_roi.w, wide_roi.h) : std::max(s.turn_check_side, s.roi_side);
+    const Level wide = make_level(depth, camera, wide_roi, wide_side, fine_mesh, composited, s, scratch[0].rasterizer);
+    for (auto& sc : scratch) sc.depth.resize(std::max(sc.depth.size(), wide.view.size()));
+    // The centroid of the points a pose shows in the fine ROI (its object drawn alone).
+    auto shown_centroid = [&](const Particle& p, FilterScratch& sc) -> std::optional<Eigen::Vector3d> {
+      const RoiView& v = levels[1].view;
+      std::fill(sc.depth.begin(), sc.depth.begin() + long(v.size()), 0.f);
+      RenderItem item;
+      item.mesh = &fine_mesh;
+      item.camera_from_object = to_pose(p).cast<float>();
+      sc.rasterizer.rasterize(v.camera, &item, 1, sc.depth.data(), nullptr);
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      size_t n = 0;
+      for (int y = 0; y < v.camera.height; ++y)
+        for (int x = 0; x < v.camera.width; ++x) {
+          const float z = sc.depth[size_t(y) * size_t(v.camera.width) + size_t(x)];
+          if (z > 0) sum += v.camera.unproject(x + 0.5, y + 0.5, z), ++n;
+        }
+      if (n == 0) return std::nullopt;
+      return Eigen::Vector3d(sum / double(n));
+    };
+    // Each turn is about the surface's centroid (on a curved object, a banana, the box centre lies
+    // off the body), then shifted so that it shows its surface where the best pose shows its own.
+    const Eigen::Vector3d pivot = surface_centroid(fine_mesh);
+    const Eigen::Vector3d c = best_particle.t + best_particle.q * pivot;
+    const std::optional<Eigen::Vector3d> best_shown = shown_centroid(best_particle, scratch[0]);
+    const int steps = std::max(2, s.turn_check_steps);
+    const size_t n_turns = 3 * size_t(steps - 1);
+    std::vector<Particle> turned(n_turns);
+    std::vector<double> turned_cost(n_turns);
+    pool.parallel_for(n_turns, 1, [&](size_t b, size_t e, int slot) {
+      FilterScratch& sc = scratch[size_t(slot)];
+      for (size_t k = b; k < e; ++k) {
+        const int axis = int(k) / (steps - 1), step = int(k) % (steps - 1) + 1;
+        Particle& f = turned[k];
+        f.q = (best_particle.q * Eigen::Quaterniond(Eigen::AngleAxisd(2 * kPi * step / steps, Eigen::Vector3d::Unit(axis))))
+                  .normalized();
+        f.t = c - f.q * pivot;
+        for (int pass = 0; pass < 2 && best_shown; ++pass)
+          if (const auto shown = shown_centroid(f, sc)) f.t += *best_shown - *shown;
+        turned_cost[k] = particle_cost(levels[1], f, sc);
+      }
+    });
+    // The most promising turns (lowest d on the fine level) get a greedy local search there: rounds
+    // of diffused copies, sigmas shrinking; then each is judged with the best pose on the wide ROI.
+    std::vector<size_t> order(n_turns);
+    for (size_t k = 0; k < n_turns; ++k) order[k] = k;
+    const size_t keep = std::min(n_turns, size_t(std::max(0, s.turn_check_refined)));
+    std::partial_sort(order.begin(), order.begin() + long(keep), order.end(),
+                      [&](size_t a, size_t b) { return turned_cost[a] < turned_cost[b] || (turned_cost[a] == turned_cost[b] && a < b); });
+    std::vector<Particle> draws(size_t(std::max(1, s.turn_check_draws)));
+    std::vector<double> draw_costs(draws.size());
+    const uint64_t check_key = mix_seed(stream_key, 0x7C4Eull);
+    Particle chosen = best_particle;
+    double chosen_wide = particle_cost(wide, best_particle, scratch[0]), chosen_fine = best.cost;
+    for (size_t r = 0; r < keep; ++r) {
+      Particle f = turned[order[r]];
+      double fc = turned_cost[order[r]];
+      for (int round = 0; round < s.turn_check_rounds; ++round) {
+        const double shrink = std::pow(0.6, round);
+        const uint64_t round_key = mix_seed(check_key, uint64_t(order[r]) * 64 + uint64_t(round));
+        pool.parallel_for(draws.size(), 1, [&](size_t b, size_t e, int slot) {
+          for (size_t j = b; j < e; ++j) {
+            Rng rng(mix_seed(round_key, j));
+            draws[j] = diffuse(f, rng, diameter * s.turn_check_sigma_t * shrink, s.turn_check_sigma_r * shrink);
+            draw_costs[j] = particle_cost(levels[1], draws[j], scratch[size_t(slot)]);
+          }
+        });
+        const size_t jb = size_t(std::min_element(draw_costs.begin(), draw_costs.end()) - draw_costs.begin());
+        if (draw_costs[jb] < fc) f = draws[jb], fc = draw_costs[jb];
+      }
+      const double wc = particle_cost(wide, f, scratch[0]);
+      if (wc < chosen_wide) chosen = f, chosen_wide = wc, chosen_fine = fc;
+    }
+    best.camera_from_object = to_pose(chosen);
+    best.cost = chosen_fine;
   }
   return best;
 }

@@ -18,7 +18,16 @@
 // particle's three half-turns about its box centre (object x, y, z) are scored too, and a better one
 // replaces it before resampling (depth from one side leaves an upside-down cup or a back-to-front
 // box as a deep local optimum that the diffusion rarely leaves).
-// The result is the lowest-d particle of the fine stage.
+// Turn check (6-DoF): at the end, the best particle is turned about the object's x, y and z axes
+// through its surface centroid in steps of 30° (33 turns), each turn shifted so that the points it
+// shows in the ROI have the centroid the best pose's have, and scored on the fine level; the three
+// lowest get a short greedy local search there (rounds of diffused copies, sigmas shrinking), and
+// the pose returned is the one of these and the best particle with the lowest d on a wider, finer
+// ROI (the box grown by 30 % instead of 10 %, 128 px). The filter's ROI leaves out what the
+// detection box does not show, so a pose that swings a part outside it pays nothing there; the
+// wider ROI sees that part against the observed table. The same alternatives tried inside the
+// filter (quarter-turns in the flip test) lost more than they gained (README "Symmetries").
+// The result is the lowest-d particle of the fine stage, or the turn check's choice.
 //
 // The reference configuration (bench_estimate's "(a)", the paper's way of rendering): with
 // full_frame every particle renders the whole frame — the table plane, every fixed object and the
@@ -27,8 +36,9 @@
 // (llvmpipe) instead of the CPU rasterizer. Both only change how the same d is computed.
 //
 // Deterministic: every random draw of particle j at iteration t comes from the stream
-// (stream_key, t, j), and resampling from (stream_key, t), so the result does not depend on the
-// number of threads. Allocation happens once per call, never per particle.
+// (stream_key, t, j), resampling from (stream_key, t) and the turn check's draws from (stream_key,
+// turn, round, j), so the result does not depend on the number of threads. Allocation happens once
+// per call, never per particle.
 #pragma once
 
 #include "core/camera.hpp"
@@ -66,6 +76,18 @@ struct FilterSettings {
   // fraction of the object's diameter, rotation in radians.
   double sigma_t_start = 0.08, sigma_t_end = 0.004;
   double sigma_r_start = 0.35, sigma_r_end = 0.015;
+  // The turn check at the end of a 6-DoF filter (see the top of this file): its ROI is the box
+  // grown by turn_check_margin, sampled at max(turn_check_side, roi_side) pixels on the long side
+  // (full_frame: 1:1); each refined turn gets turn_check_rounds rounds of turn_check_draws copies
+  // diffused with turn_check_sigma_t (fraction of the diameter) and turn_check_sigma_r (radians),
+  // both x0.6 per round.
+  bool turn_check = true;
+  double turn_check_margin = 0.3;
+  int turn_check_side = 128;
+  int turn_check_steps = 12;       // turns by 360° / steps about each axis: 3 * (steps - 1) of them
+  int turn_check_refined = 3;      // the lowest-d turns that get the local search
+  int turn_check_rounds = 6, turn_check_draws = 8;
+  double turn_check_sigma_t = 0.05, turn_check_sigma_r = 0.1;
   double roi_margin = 0.1;         // the ROI is the box grown by this fraction on each side
   int roi_side = 64, coarse_roi_side = 32;
   double coarse_fraction = 0.5;
