@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numeric>
 
 namespace srp {
 
@@ -288,7 +289,6 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     }
     if (it >= n_coarse && cost[jbest] < best.cost) {
       best.cost = cost[jbest];
-      best.camera_from_object = to_pose(cur[jbest]);
       best_particle = cur[jbest];
     }
     if (it + 1 == n_iter) break;
@@ -329,6 +329,7 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     }
     for (size_t j = 0; j < n_next; ++j) parents[j] = cur[pick[j]];
   }
+  best.camera_from_object = to_pose(best_particle);
   // ---- Turn check (6-DoF): the best pose against its turned alternatives on a wider ROI. -----------
   if (!s.three_dof && s.turn_check && std::isfinite(best.cost)) {
     const Box wide_roi = grow_box(candidate.box, s.turn_check_margin, depth.width, depth.height);
@@ -378,7 +379,7 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     // The most promising turns (lowest d on the fine level) get a greedy local search there: rounds
     // of diffused copies, sigmas shrinking; then each is judged with the best pose on the wide ROI.
     std::vector<size_t> order(n_turns);
-    for (size_t k = 0; k < n_turns; ++k) order[k] = k;
+    std::iota(order.begin(), order.end(), size_t(0));
     const size_t keep = std::min(n_turns, size_t(std::max(0, s.turn_check_refined)));
     std::partial_sort(order.begin(), order.begin() + long(keep), order.end(),
                       [&](size_t a, size_t b) { return turned_cost[a] < turned_cost[b] || (turned_cost[a] == turned_cost[b] && a < b); });
