@@ -189,6 +189,58 @@ TEST(PerceiveEstimate, TurnCheckNeverLeavesAPoseTheWiderRoiLikesLess) {
   EXPECT_LE(cost[1], cost[0]);
 }
 
+// The lowest point of the model (fine LOD) under `pose`, as a height above the table.
+double lowest_height(const ObjectModel& model, const Pose& camera_from_object, const Pose& camera_from_table) {
+  const Pose table_from_object = camera_from_table.inverse() * camera_from_object;
+  double lowest = INFINITY;
+  for (const auto& v : model.mesh_at_lod(1).vertices) lowest = std::min(lowest, (table_from_object * v.cast<double>()).z());
+  return lowest;
+}
+
+// One upright dish on the table, 6-DoF, each prior of the filter's cost on or off (a config the
+// test does not assert is printed, to show what the prior fixes).
+struct DishCase {
+  int id;
+  bool table_support;
+  double min_box_span;
+  bool asserted;
+};
+
+TEST(PerceiveEstimate, TableSupportAndBoxSpanKeepWideDishesInPlace) {
+  // Upside down and sunk into the table by its height, a dish shows its flat base where the
+  // upright one shows its floor, and the table hides the rest: table support makes such a pose
+  // pay (the bowl). A plate barely stands out of the table (2 cm at its rim), so a pose that draws
+  // nothing in its box costs less than a near miss: the box span makes that pay (the plate, which
+  // without it escapes its box once it may no longer sink; the span is an option, off by default).
+  // Asserted: upright, on the table, within 1 cm / 10 degrees (about the symmetry axis).
+  const Camera cam = test_camera();
+  const Pose cft = camera_from_table_looking_down(0.9, 50);
+  const double span = 0.8;  // the box span is off by default (EstimateOptions::min_box_span)
+  for (const DishCase& c : {DishCase{3, false, 0.0, false}, DishCase{3, true, 0.0, true}, DishCase{2, true, 0.0, false},
+                            DishCase{2, true, span, true}}) {
+    const ObjectModel& model = *tableware().find(c.id);
+    const SyntheticFrame f = render_synthetic_frame(tableware(), {on_table(c.id, 0.0, 0.0, 0)}, cam, cft, 0.0015, 0.0, 21);
+    ASSERT_EQ(f.detections.size(), 1u);
+    EstimateOptions o = small_budget();
+    o.particles = 300;
+    o.iterations = 300;
+    o.table_support = c.table_support;
+    o.min_box_span = c.min_box_span;
+    o.camera_from_table = cft;
+    const EstimateResult r = estimate_scene(f.depth, cam, tableware(), f.detections, 1, o);
+    ASSERT_EQ(r.scene.objects.size(), 1u);
+    const Pose& pose = r.scene.objects[0].camera_from_object;
+    const PoseError e = pose_error(model, pose, f.truth.objects[0].camera_from_object);
+    const double lowest = lowest_height(model, pose, cft);
+    std::printf("object %d, table support %s, box span %.2f: dt = %.1f mm, dr = %.1f deg, lowest point %.1f mm above the table\n",
+                c.id, c.table_support ? "on " : "off", c.min_box_span, e.translation * 1000, e.rotation / kDeg, lowest * 1000);
+    if (!c.asserted) continue;
+    EXPECT_GT(lowest, -FilterSettings().table_sink_tolerance) << "object " << c.id;
+    EXPECT_LT(e.translation, 0.01) << "object " << c.id;
+    EXPECT_LT(e.rotation, 10 * kDeg) << "object " << c.id;
+  }
+}
+
 TEST(PerceiveEstimate, SameResultWithOneAndTwoThreadsAndSharedPrefixes) {
   const Camera cam = test_camera();
   const Pose cft = camera_from_table_looking_down(0.9, 45);

@@ -40,9 +40,11 @@ EstimateOptions estimate_options_from_args(const Args& args, PoseMode fallback_m
   o.coarse_lod = args.get_int("coarse-lod", o.coarse_lod);
   o.coarse_fraction = args.get_double("coarse-fraction", o.coarse_fraction);
   o.fine_lod = args.get_int("fine-lod", o.fine_lod);
+  o.min_box_span = args.get_double("min-box-span", o.min_box_span);
   if (args.has("renderer")) o.render_backend = parse_backend(args.get("renderer"), "--renderer");
   if (args.has("full-frame")) o.full_frame = true;
   if (args.has("no-turn-check")) o.turn_check = false;
+  if (args.has("no-table-support")) o.table_support = false;
   o.timeout_returns_best = o.time_budget_s > 0;
   return o;
 }
@@ -50,10 +52,10 @@ EstimateOptions estimate_options_from_args(const Args& args, PoseMode fallback_m
 std::set<std::string> estimate_option_names() {
   return {"mode",     "particles",       "iterations", "seed",           "threads",        "budget",
           "fine-particles", "roi-side", "coarse-roi-side", "coarse-lod", "coarse-fraction", "fine-lod",
-          "config", "renderer", "full-frame", "no-turn-check"};
+          "config", "renderer", "full-frame", "no-turn-check", "no-table-support", "min-box-span"};
 }
 
-std::set<std::string> estimate_flag_names() { return {"full-frame", "no-turn-check"}; }
+std::set<std::string> estimate_flag_names() { return {"full-frame", "no-turn-check", "no-table-support"}; }
 
 std::function<bool(double)> terminal_progress(const std::string& label) {
   if (!stderr_is_terminal()) return nullptr;

@@ -39,6 +39,7 @@ void check_options(const EstimateOptions& o) {
   if (o.fine_particles < 0 || o.fine_particles > 1000000)
     bad("fine_particles", "must be in [0, 1000000] (0 = particles; above particles means particles)");
   if (o.fine_lod < 0 || o.fine_lod > 16) bad("fine_lod", "must be in [0, 16]");
+  if (!(o.min_box_span >= 0 && o.min_box_span <= 1)) bad("min_box_span", "must be in [0, 1] (0 = off)");
   if (o.render_backend != RenderBackend::Cpu && o.render_backend != RenderBackend::OSMesa)
     bad("render_backend", "must be the CPU rasterizer or OSMesa");
 }
@@ -130,6 +131,8 @@ EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, con
   fs.backend = options.render_backend;
   fs.full_frame = options.full_frame;
   fs.turn_check = options.turn_check;
+  fs.table_support = options.table_support;
+  fs.min_box_span = options.min_box_span;
   const int k_obj = int(hyps.front().size());
   fs.iterations = std::max(1, options.iterations / k_obj);
   std::optional<Pose> table = options.camera_from_table;

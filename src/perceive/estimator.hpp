@@ -64,6 +64,17 @@ struct EstimateOptions {
   // 2 cm / 20° (geometric symmetries) from 73.8 / 73.5 / 66.9 % to 76.9 / 79.2 / 73.5 % (seeds
   // 1 / 2 / 3) for 1-3 % more time (README "Symmetries").
   bool turn_check = true;
+  // Priors of the filter's cost (particle_filter.hpp, FilterSettings). table_support: with the
+  // table known, a pose sunk into it by more than 1.5 cm pays for the excess. On clutter-6dof it
+  // took recall within 2 cm / 20° from 0.611 / 0.667 to 0.708 / 0.681 (seeds 1 / 2: upside-down
+  // bowls, trays and mugs sunk into the table), on ycbv-dev (60 frames, geometric symmetries) from
+  // 76.9 / 79.2 / 73.5 % to 76.2 / 74.6 / 78.5 % (seeds 1 / 2 / 3; mean 76.5 -> 76.4 %).
+  // min_box_span (0 = off, the default): a pose whose silhouette reaches less than this fraction of
+  // its detection box's rows or columns pays up to tau. At 0.8 clutter-6dof reaches 0.792 / 0.806,
+  // but ycbv-dev drops to 74.2 / 71.5 / 76.5 % (mugs and bananas), so it is not the default
+  // (README "DIGEST configurations").
+  bool table_support = true;
+  double min_box_span = 0.0;
   // How d is computed (particle_filter.hpp): the CPU rasterizer or OSMesa, into the ROI over a
   // background composited once (fast) or the whole frame with every fixed object per particle.
   RenderBackend render_backend = RenderBackend::Cpu;

@@ -48,10 +48,19 @@ struct Level {
   RoiView view;
   std::vector<float> background;
   const Mesh* mesh = nullptr;
+  // The samples whose centres lie inside the detection box: columns [box_i0, box_i1), rows
+  // [box_j0, box_j1) of the view.
+  int box_i0 = 0, box_i1 = 0, box_j0 = 0, box_j1 = 0;
+  size_t box_samples() const { return size_t(box_i1 - box_i0) * size_t(box_j1 - box_j0); }
 };
 
-Level make_level(const DepthImage& depth, const Camera& camera, const Box& roi, int max_side, const Mesh& mesh,
-                 const std::vector<RenderItem>& fixed, const FilterSettings& s, Rasterizer& rasterizer) {
+// The first sample index in [0, n) whose centre begin + (i + 0.5) * step is >= x.
+int first_sample_at(double x, int begin, double step, int n) {
+  return std::clamp(int(std::ceil((x - begin) / step - 0.5)), 0, n);
+}
+
+Level make_level(const DepthImage& depth, const Camera& camera, const Box& roi, const Box& detection, int max_side,
+                 const Mesh& mesh, const std::vector<RenderItem>& fixed, const FilterSettings& s, Rasterizer& rasterizer) {
   Level lv;
   int w = 0, h = 0;
   roi_resolution(roi, max_side, w, h);
@@ -61,6 +70,12 @@ Level make_level(const DepthImage& depth, const Camera& camera, const Box& roi, 
   if (!fixed.empty())
     rasterizer.rasterize(lv.view.camera, fixed.data(), fixed.size(), lv.background.data(), nullptr);
   lv.mesh = &mesh;
+  const Box& r = lv.view.box;
+  const double sx = double(r.w) / w, sy = double(r.h) / h;
+  lv.box_i0 = first_sample_at(detection.x, r.x, sx, w);
+  lv.box_i1 = first_sample_at(detection.x + detection.w, r.x, sx, w);
+  lv.box_j0 = first_sample_at(detection.y, r.y, sy, h);
+  lv.box_j1 = first_sample_at(detection.y + detection.h, r.y, sy, h);
   return lv;
 }
 
@@ -120,6 +135,28 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
   const double diameter = model.diameter > 0 ? model.diameter : 2 * half.norm();
   const Pose table_from_camera = s.camera_from_table.inverse();
   const Eigen::Vector3d table_up_cam = s.camera_from_table.linear().col(2);
+  const Eigen::Vector3d height_row = table_from_camera.linear().row(2).transpose();
+  const double height_offset = table_from_camera.translation().z();
+  const Mesh& fine_mesh = model.mesh_at_lod(s.fine_lod);
+  // Table support: the fine mesh's vertices (object frame, SoA floats) and the table's height
+  // axis in camera coordinates; sink_cost is the term added to d (0 when not in use).
+  const bool support = s.table_support && s.table_background;
+  std::vector<float> vx, vy, vz;
+  if (support) {
+    vx.reserve(fine_mesh.vertices.size());
+    vy.reserve(fine_mesh.vertices.size());
+    vz.reserve(fine_mesh.vertices.size());
+    for (const auto& v : fine_mesh.vertices) vx.push_back(v.x()), vy.push_back(v.y()), vz.push_back(v.z());
+  }
+  auto sink_cost = [&](const Particle& p) {
+    if (!support || vx.empty()) return 0.0;
+    // Height above the table of object point v: (R^T h) . v + h . t + offset.
+    const Eigen::Vector3f a = (p.q.conjugate() * height_row).cast<float>();
+    float lowest = INFINITY;
+    for (size_t k = 0; k < vx.size(); ++k) lowest = std::min(lowest, a.x() * vx[k] + a.y() * vy[k] + a.z() * vz[k]);
+    const double sunk = -(double(lowest) + height_row.dot(p.t) + height_offset);
+    return sunk > s.table_sink_tolerance ? s.table_sink_weight * (sunk - s.table_sink_tolerance) : 0.0;
+  };
 
   // 6-DoF start orientations: a super-Fibonacci spiral over SO(3) (Alexa, CVPR 2022) turned by one
   // random rotation per filter, so that the first iteration's particles cover the orientations
@@ -185,19 +222,21 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
   // ---- Levels: coarse (small ROI) then fine (full ROI). -------------------------------------------
   const int n_iter = s.iterations;
   const int n_coarse = std::clamp(int(std::floor(n_iter * s.coarse_fraction)), 0, n_iter - 1);
-  const Mesh& fine_mesh = model.mesh_at_lod(s.fine_lod);
   const Mesh& coarse_mesh = model.mesh_at_lod(s.coarse_lod);
   // Full frame: the ROI at the image's own resolution, the fixed objects drawn with every particle.
   const int full_side = std::max(roi.w, roi.h);
   const std::vector<RenderItem> no_fixed;
   const std::vector<RenderItem>& composited = s.full_frame ? no_fixed : fixed;
   Level levels[2];
-  levels[1] = make_level(depth, camera, roi, s.full_frame ? full_side : s.roi_side, fine_mesh, composited, s, scratch[0].rasterizer);
+  levels[1] = make_level(depth, camera, roi, candidate.box, s.full_frame ? full_side : s.roi_side, fine_mesh, composited, s, scratch[0].rasterizer);
   if (n_coarse > 0)
-    levels[0] = make_level(depth, camera, roi, s.full_frame ? full_side : s.coarse_roi_side, coarse_mesh, composited, s,
+    levels[0] = make_level(depth, camera, roi, candidate.box, s.full_frame ? full_side : s.coarse_roi_side, coarse_mesh, composited, s,
                            scratch[0].rasterizer);
   const size_t roi_px = std::max(levels[0].view.size(), levels[1].view.size());  // the coarse ROI may be the larger
-  for (auto& sc : scratch) sc.depth.resize(std::max(sc.depth.size(), roi_px));
+  for (auto& sc : scratch) {
+    sc.depth.resize(std::max(sc.depth.size(), roi_px));
+    sc.columns.resize(std::max(sc.columns.size(), size_t(std::max(levels[0].view.camera.width, levels[1].view.camera.width))));
+  }
   std::vector<float> frame_background;  // full frame: the table plane (or nothing) over the whole image
   if (s.full_frame) {
     frame_background.assign(size_t(camera.width) * size_t(camera.height), 0.f);
@@ -215,7 +254,7 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     }
   auto draw = [&](FilterScratch& sc, const Camera& cam, const RenderItem* items, size_t count, float* buffer, int32_t* labels) {
     if (s.backend == RenderBackend::OSMesa) sc.renderer->render(cam, items, count, buffer, labels);
-    else sc.rasterizer.rasterize(cam, items, count, buffer, nullptr);
+    else sc.rasterizer.rasterize(cam, items, count, buffer, labels);
   };
 
   // Coarse-to-fine in the particle count too: the fine stage refines a cloud that the coarse stage
@@ -236,11 +275,15 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     item.mesh = lv.mesh;
     item.camera_from_object = to_pose(p).cast<float>();
     item.label = int32_t(fixed.size());
+    // Where this object is the nearest surface (it changed the composited depth; full frame: it
+    // left its label), for the detection box's rows and columns that it reaches.
+    const bool span_check = s.min_box_span > 0 && lv.box_samples() > 0;
     if (!s.full_frame) {
       std::memcpy(sc.depth.data(), lv.background.data(), lv.view.size() * sizeof(float));
-      draw(sc, lv.view.camera, &item, 1, sc.depth.data(), sc.frame_labels.data());
+      draw(sc, lv.view.camera, &item, 1, sc.depth.data(), s.backend == RenderBackend::OSMesa ? sc.frame_labels.data() : nullptr);
     } else {
       std::memcpy(sc.frame.data(), frame_background.data(), frame_background.size() * sizeof(float));
+      if (span_check) std::fill(sc.frame_labels.begin(), sc.frame_labels.end(), -1);
       sc.items.assign(fixed.begin(), fixed.end());
       sc.items.push_back(item);
       draw(sc, camera, sc.items.data(), sc.items.size(), sc.frame.data(), sc.frame_labels.data());
@@ -249,7 +292,31 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
         std::memcpy(sc.depth.data() + size_t(y) * size_t(b.w), sc.frame.data() + size_t(b.y + y) * size_t(camera.width) + size_t(b.x),
                     size_t(b.w) * sizeof(float));
     }
-    return roi_cost(lv.view, sc.depth.data(), s.likelihood);
+    double cost = roi_cost(lv.view, sc.depth.data(), s.likelihood) + sink_cost(p);
+    if (span_check) {
+      const int vw = lv.view.camera.width;
+      const Box& b = lv.view.box;
+      auto drawn = [&](int i, int j) {
+        if (!s.full_frame) {
+          const size_t k = size_t(j) * size_t(vw) + size_t(i);
+          return sc.depth[k] != lv.background[k];
+        }
+        return sc.frame_labels[size_t(b.y + j) * size_t(camera.width) + size_t(b.x + i)] == item.label;
+      };
+      std::fill(sc.columns.begin() + lv.box_i0, sc.columns.begin() + lv.box_i1, uint8_t(0));
+      int rows = 0;
+      for (int j = lv.box_j0; j < lv.box_j1; ++j) {
+        bool any = false;
+        for (int i = lv.box_i0; i < lv.box_i1; ++i)
+          if (drawn(i, j)) any = true, sc.columns[size_t(i)] = 1;
+        rows += any;
+      }
+      int cols = 0;
+      for (int i = lv.box_i0; i < lv.box_i1; ++i) cols += sc.columns[size_t(i)];
+      const double span = std::min(double(rows) / double(lv.box_j1 - lv.box_j0), double(cols) / double(lv.box_i1 - lv.box_i0));
+      if (span < s.min_box_span) cost += s.likelihood.truncation * (1.0 - span / s.min_box_span);
+    }
+    return cost;
   };
   const int flip_every = std::max(1, s.iterations / 10);
   for (int it = 0; it < n_iter; ++it) {
@@ -334,8 +401,11 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
   if (!s.three_dof && s.turn_check && std::isfinite(best.cost)) {
     const Box wide_roi = grow_box(candidate.box, s.turn_check_margin, depth.width, depth.height);
     const int wide_side = s.full_frame ? std::max(wide_roi.w, wide_roi.h) : std::max(s.turn_check_side, s.roi_side);
-    const Level wide = make_level(depth, camera, wide_roi, wide_side, fine_mesh, composited, s, scratch[0].rasterizer);
-    for (auto& sc : scratch) sc.depth.resize(std::max(sc.depth.size(), wide.view.size()));
+    const Level wide = make_level(depth, camera, wide_roi, candidate.box, wide_side, fine_mesh, composited, s, scratch[0].rasterizer);
+    for (auto& sc : scratch) {
+      sc.depth.resize(std::max(sc.depth.size(), wide.view.size()));
+      sc.columns.resize(std::max(sc.columns.size(), size_t(wide.view.camera.width)));
+    }
     // The centroid of the points a pose shows in the fine ROI (its object drawn alone).
     auto shown_centroid = [&](const Particle& p, FilterScratch& sc) -> std::optional<Eigen::Vector3d> {
       const RoiView& v = levels[1].view;

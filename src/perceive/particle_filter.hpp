@@ -27,6 +27,15 @@
 // detection box does not show, so a pose that swings a part outside it pays nothing there; the
 // wider ROI sees that part against the observed table. The same alternatives tried inside the
 // filter (quarter-turns in the flip test) lost more than they gained (README "Symmetries").
+// Two priors join d wherever it is computed (the filter, the flip test, the turn check), because
+// on their own the depth pixels let flat and thin-walled objects hide:
+//  - table support (with the table known): a pose sunk into the table by more than a tolerance
+//    pays for the excess (an upside-down bowl or tray sunk by its height shows its flat base where
+//    the upright one shows its floor, and the table hides the rest);
+//  - detection span (optional, off by default): a pose whose silhouette reaches less than
+//    min_box_span of the detection box's rows or columns pays up to tau (a pose drawing nothing in
+//    the box explains a plate or a tray, 5 mm of floor over the table and thin rims, better than a
+//    near miss of its rims).
 // The result is the lowest-d particle of the fine stage, or the turn check's choice.
 //
 // The reference configuration (bench_estimate's "(a)", the paper's way of rendering): with
@@ -88,6 +97,27 @@ struct FilterSettings {
   int turn_check_refined = 3;      // the lowest-d turns that get the local search
   int turn_check_rounds = 6, turn_check_draws = 8;
   double turn_check_sigma_t = 0.05, turn_check_sigma_r = 0.1;
+  // Table support: with a table known (table_background), a pose whose lowest vertex (fine_lod
+  // mesh) lies more than table_sink_tolerance below the plane pays table_sink_weight per metre of
+  // the excess, added to d. Seen from above, a pose sunk into the table hides its lower part behind
+  // the table and can show exactly what another pose shows: an upside-down tray sunk by its height
+  // shows a flat face where the upright tray shows its floor, an upside-down bowl its base. The
+  // tolerance is above the 0-12 mm by which ycbv-dev's GT poses, and DIGEST's own estimates there,
+  // lie below the plane fitted to its depth (the table around each object agrees with the plane
+  // within 2 mm, so it is the objects' depth that sits about a centimetre deeper). The weight is
+  // gentle on purpose: at 1.0 a 400 mm tray tilted by 10° at the start pays more than a pose that
+  // draws nothing in the ROI, and the cloud escapes there (clutter-6dof seed 1: 0.639 against 0.708
+  // at 0.2; 0.1 and 0.5 gave 0.653 / 0.694 and 0.653 / 0.708 on seeds 1 / 2).
+  bool table_support = true;
+  double table_sink_tolerance = 0.015;  // metres
+  double table_sink_weight = 0.2;       // added to d (metres) per metre sunk beyond the tolerance
+  // Detection span: the detection box is the tight box of what is seen of the object, so the
+  // object's drawn silhouette (where it is the nearest surface) reaches every row and column of it.
+  // A pose whose silhouette reaches fewer than min_box_span of the box's sample rows or columns
+  // pays tau * (1 - span / min_box_span) on top of d. Without it an object the depth barely shows
+  // against the table (a plate, a tray whose 5 mm floor lies on it) escapes its box: a pose that
+  // draws nothing costs less than a near miss of its rims.
+  double min_box_span = 0.0;  // 0 = off (EstimateOptions::min_box_span says why)
   double roi_margin = 0.1;         // the ROI is the box grown by this fraction on each side
   int roi_side = 64, coarse_roi_side = 32;
   double coarse_fraction = 0.5;
@@ -110,6 +140,7 @@ struct FilterScratch {
   std::vector<float> frame;
   std::vector<int32_t> frame_labels;
   std::vector<RenderItem> items;
+  std::vector<uint8_t> columns;  // per sample column of a view: reached by the silhouette
 };
 
 struct ObjectEstimate {
