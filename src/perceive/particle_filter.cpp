@@ -140,7 +140,7 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
   const Mesh& fine_mesh = model.mesh_at_lod(s.fine_lod);
   // Table support: the fine mesh's vertices (object frame, SoA floats) and the table's height
   // axis in camera coordinates; sink_cost is the term added to d (0 when not in use).
-  const bool support = s.table_support && s.table_background;
+  const bool support = s.table_support && s.table_background && (!s.three_dof || s.free_height);  // 3-DoF: on the table by construction
   std::vector<float> vx, vy, vz;
   if (support) {
     vx.reserve(fine_mesh.vertices.size());
