@@ -87,6 +87,13 @@ srp::EstimateOptions estimate_options_from_c(const srp_estimate_options* in) {
   if (o.full_frame != 0 && o.full_frame != 1) srp::fail(SRP_E_INVALID_ARG, "options->full_frame must be 0 or 1");
   out.render_backend = o.renderer == SRP_RENDER_OSMESA ? srp::RenderBackend::OSMesa : srp::RenderBackend::Cpu;
   out.full_frame = o.full_frame == 1;
+  if (o.turn_check != 0 && o.turn_check != 1) srp::fail(SRP_E_INVALID_ARG, "options->turn_check must be 0 or 1");
+  if (o.table_support != 0 && o.table_support != 1) srp::fail(SRP_E_INVALID_ARG, "options->table_support must be 0 or 1");
+  require_finite(o.min_box_span, "options->min_box_span");
+  if (o.min_box_span < 0 || o.min_box_span > 1) srp::fail(SRP_E_INVALID_ARG, "options->min_box_span must be in [0, 1] (0 = off)");
+  out.turn_check = o.turn_check == 1;
+  out.table_support = o.table_support == 1;
+  out.min_box_span = o.min_box_span;
   return out;
 }
 
@@ -109,6 +116,9 @@ SRP_API void srp_estimate_options_init(srp_estimate_options* options) {
   options->time_budget_s = 0;
   options->timeout_returns_best = 0;
   options->max_hypotheses = int32_t(d.max_hypotheses);
+  options->turn_check = d.turn_check ? 1 : 0;
+  options->table_support = d.table_support ? 1 : 0;
+  options->min_box_span = d.min_box_span;
 }
 
 SRP_API srp_status srp_estimate(const srp_catalog* catalog, const srp_frame* frame, const srp_detection* detections,

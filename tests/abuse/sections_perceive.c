@@ -49,6 +49,11 @@ void section_estimate(void) {
       P_I32(srp_estimate_options, renderer, -1, "renderer"),
       P_I32(srp_estimate_options, full_frame, 2, "full_frame"),
       P_I32(srp_estimate_options, full_frame, -7, "full_frame"),
+      P_I32(srp_estimate_options, turn_check, 2, "turn_check"),
+      P_I32(srp_estimate_options, table_support, -1, "table_support"),
+      P_F64(srp_estimate_options, min_box_span, NAN, "min_box_span"),
+      P_F64(srp_estimate_options, min_box_span, 1.5, "min_box_span"),
+      P_F64(srp_estimate_options, min_box_span, -0.1, "min_box_span"),
   };
   static const poke bad_detections[] = {
       P_F64(srp_detection, x, NAN, "x"),
