@@ -38,16 +38,20 @@ EstimateOptions full_resolution_budget() {
   return o;
 }
 
-TEST(PerceiveReference, CpuFullFrameGivesTheRoiPathsPoses) {
+// The two paths with the defaults, and with the box span on (the ROI path finds the silhouette in
+// the changed depth, the full frame in the label buffer: the same pixels).
+void expect_full_frame_matches_roi(double min_box_span) {
   const SyntheticFrame f = two_object_frame();
   ASSERT_EQ(f.detections.size(), 2u);
   EstimateOptions roi = full_resolution_budget();
+  roi.min_box_span = min_box_span;
   EstimateOptions full = roi;
   full.full_frame = true;
   const EstimateResult a = estimate_scene(f.depth, test::vga_camera(), test::tableware_catalog(), f.detections, 2, roi);
   const EstimateResult b = estimate_scene(f.depth, test::vga_camera(), test::tableware_catalog(), f.detections, 2, full);
   ASSERT_EQ(a.scene.objects.size(), 2u);
   ASSERT_EQ(b.scene.objects.size(), 2u);
+  std::printf("box span %.2f\n", min_box_span);
   for (size_t k = 0; k < 2; ++k) {
     EXPECT_EQ(a.scene.objects[k].object_id, b.scene.objects[k].object_id);
     const Pose& pa = a.scene.objects[k].camera_from_object;
@@ -59,6 +63,11 @@ TEST(PerceiveReference, CpuFullFrameGivesTheRoiPathsPoses) {
     EXPECT_LT(dr, 1e-6);
   }
   EXPECT_NEAR(a.hypotheses[0].cost, b.hypotheses[0].cost, 1e-9);
+}
+
+TEST(PerceiveReference, CpuFullFrameGivesTheRoiPathsPoses) {
+  expect_full_frame_matches_roi(0.0);
+  expect_full_frame_matches_roi(0.8);
 }
 
 TEST(PerceiveReference, OsmesaFullFrameRecoversAKnownPose) {

@@ -286,7 +286,8 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
       if (span_check) std::fill(sc.frame_labels.begin(), sc.frame_labels.end(), -1);
       sc.items.assign(fixed.begin(), fixed.end());
       sc.items.push_back(item);
-      draw(sc, camera, sc.items.data(), sc.items.size(), sc.frame.data(), sc.frame_labels.data());
+      draw(sc, camera, sc.items.data(), sc.items.size(), sc.frame.data(),
+           span_check || s.backend == RenderBackend::OSMesa ? sc.frame_labels.data() : nullptr);
       const Box& b = lv.view.box;
       for (int y = 0; y < b.h; ++y)
         std::memcpy(sc.depth.data() + size_t(y) * size_t(b.w), sc.frame.data() + size_t(b.y + y) * size_t(camera.width) + size_t(b.x),
