@@ -13,20 +13,28 @@
 //  - Depth is perspective-correct: 1/z is interpolated linearly in screen space with the unnormalised
 //    barycentrics (the edge functions) normalised by their own sum at that pixel, which keeps the
 //    error at float rounding of the result even for slivers (DEPENDENCIES.md: absolute-coordinate
-//    plane equations gave millimetre noise, integer snapping 7 mm).
+//    plane equations gave millimetre noise, integer snapping 7 mm). The float kernel evaluates the
+//    edge functions in float from the box's first pixel (a function of the triangle alone) and
+//    admits only triangles whose depth error that bounds below 2^-17 of the depth.
 // Speed: per-triangle setup dominates (most triangles cover 0-6 px), so vertices are transformed and
 // projected once per item into scratch (AVX2), then two passes run over the triangles:
 //  1. cull_triangles, eight at a time in float: a conservative filter (never a decision, see its
 //     comment) that drops the clear back faces and the boxes without a pixel centre, about 80 % of
 //     a typical render's triangles, and packs the rest into a survivor list in mesh order;
-//  2. draw_triangles, four survivors at a time in double: the exact facing and box tests, then
-//     boxes of <= 8 pixels are rasterised four at a time, one per lane, and only larger ones get the
-//     per-row loop (4 pixels per step, the row narrowed to the edge crossings for wide boxes).
+//  2. draw_triangles, four survivors at a time in double: the exact facing and box tests, then the
+//     kernels of triangle_raster.cpp: unclamped boxes of <= 8 pixels four at a time, one per lane,
+//     in double; larger ones set up four at a time and drawn one by one by the float kernel, in
+//     tiles of 8 pixels shaped to the box (1x8 to 8x1: the tall, narrow boxes of cylinder sides
+//     take 2-8 rows per step), with the pixels near an edge decided in double so that coverage
+//     stays exact.
 // Vertex data is fetched with plain loads, not vgather (slower on the AMD EPYC measured). History
 // at 160x120 on the 5 000-triangle sphere of bench_render (thread CPU time, loaded 2-core machine):
 // scalar setup 69 us, + batch culling ~65, + small-box lanes ~58, + SIMD projection ~48; + the
-// float culling pass ~42, + loads instead of gathers ~32 us.
+// float culling pass ~42, + loads instead of gathers ~32 us. The float kernel (session 9) took
+// DIGEST's median on clutter-6dof from 1.54 to 1.28 s per image (README "DIGEST configurations").
 #include "render/cpu_rasterizer.hpp"
+
+#include "render/triangle_raster.hpp"
 
 #include "core/error.hpp"
 #include "core/thread_pool.hpp"
@@ -34,7 +42,6 @@
 #include <immintrin.h>
 
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -51,6 +58,8 @@ struct Rasterizer::Target {
 
 namespace {
 
+using raster::Box;
+
 constexpr double kGrid = 0x1p32;
 constexpr double kInvGrid = 0x1p-32;
 // Rounds a pixel offset to the 2^-32 px grid (a no-op for floats of magnitude >= 2^-9).
@@ -59,134 +68,6 @@ inline double snap(double x) { return std::rint(x * kGrid) * kInvGrid; }
 // Pixel-range helpers that turn NaN into "empty" (every comparison with NaN is false).
 inline double clamp_lo(double x, double lo) { return x > lo ? x : (x == x ? lo : x); }
 inline double clamp_hi(double x, double hi) { return x < hi ? x : (x == x ? hi : x); }
-
-// One oriented edge: E(P) = du * (Pv - bv) - dv * (Pu - bu), positive inside. (bu, bv) is the
-// lexicographically smaller endpoint so that a shared edge is evaluated identically (negated) by
-// both of its triangles. `thr` encodes the top-left rule: E >= 0 on top/left edges, E > 0
-// (E >= DBL_MIN: non-zero values are multiples of 2^-64, far above it) elsewhere.
-struct Edge {
-  double du, dv, bu, bv, thr;
-};
-
-inline Edge make_edge(double ui, double vi, double uj, double vj) {
-  Edge e;
-  e.du = uj - ui;
-  e.dv = vj - vi;
-  const bool i_first = ui < uj || (ui == uj && vi < vj);
-  e.bu = i_first ? ui : uj;
-  e.bv = i_first ? vi : vj;
-  // Image rows grow downwards and the triangle is oriented with positive area in (u, v): a top edge
-  // is horizontal running towards +u, a left edge runs upwards (towards -v).
-  const bool top_left = e.dv < 0 || (e.dv == 0 && e.du > 0);
-  e.thr = top_left ? 0.0 : DBL_MIN;
-  return e;
-}
-
-// Pixel bounds of a triangle within the band, as doubles (NaN-safe: a NaN gives an empty box).
-struct Box {
-  double xlo, xhi, ylo, yhi;
-  bool empty() const { return !(xlo <= xhi && ylo <= yhi); }
-};
-
-// Lane masks for 4 pixels, indexed by a movemask of the 4 double lanes.
-alignas(16) const int32_t kLaneMask[16][4] = {
-    {0, 0, 0, 0},   {-1, 0, 0, 0},   {0, -1, 0, 0},   {-1, -1, 0, 0},   {0, 0, -1, 0},   {-1, 0, -1, 0},
-    {0, -1, -1, 0}, {-1, -1, -1, 0}, {0, 0, 0, -1},   {-1, 0, 0, -1},   {0, -1, 0, -1},  {-1, -1, 0, -1},
-    {0, 0, -1, -1}, {-1, 0, -1, -1}, {0, -1, -1, -1}, {-1, -1, -1, -1}};
-
-// Rasterises one front-facing triangle given in positive-area order (A, B, C) over its box, four
-// pixels of a row at a time (double lanes: the edge values must be exact, see the file comment).
-// Kept out of line so that every caller runs the very same instructions (GCC contracts a*b+c into
-// FMAs per inlined copy, and the bits must not depend on the caller).
-__attribute__((noinline)) void raster_oriented(int width, float* depth, int32_t* labels, const double* u,
-                                               const double* v, const double* iz, const Box& box,
-                                               int32_t label) {
-  const Edge ea = make_edge(u[1], v[1], u[2], v[2]);  // opposite A
-  const Edge eb = make_edge(u[2], v[2], u[0], v[0]);  // opposite B
-  const Edge ec = make_edge(u[0], v[0], u[1], v[1]);  // opposite C
-  const __m256d ndva = _mm256_set1_pd(-ea.dv), ndvb = _mm256_set1_pd(-eb.dv), ndvc = _mm256_set1_pd(-ec.dv);
-  const __m256d bua = _mm256_set1_pd(ea.bu), bub = _mm256_set1_pd(eb.bu), buc = _mm256_set1_pd(ec.bu);
-  const __m256d tha = _mm256_set1_pd(ea.thr), thb = _mm256_set1_pd(eb.thr), thc = _mm256_set1_pd(ec.thr);
-  const __m256d iza = _mm256_set1_pd(iz[0]), izb = _mm256_set1_pd(iz[1]), izc = _mm256_set1_pd(iz[2]);
-  const __m256d lanes = _mm256_setr_pd(0, 1, 2, 3);
-  const __m128 far = _mm_set1_ps(DepthRenderer::far_plane), zero = _mm_setzero_ps();
-  const __m128i lab = _mm_set1_epi32(label);
-  const int x0 = int(box.xlo), x1 = int(box.xhi), y0 = int(box.ylo), y1 = int(box.yhi);
-  // Wide boxes: narrow each row to the span between the edge crossings (conservatively, the exact
-  // per-pixel test still decides), so that big triangles do not pay for their empty box corners.
-  const bool narrow = x1 - x0 >= 8;
-  double ia = 0, ib = 0, ic = 0;
-  if (narrow) {
-    ia = ea.dv != 0 ? 1.0 / ea.dv : 0;
-    ib = eb.dv != 0 ? 1.0 / eb.dv : 0;
-    ic = ec.dv != 0 ? 1.0 / ec.dv : 0;
-  }
-  for (int y = y0; y <= y1; ++y) {
-    const double py = double(y);
-    const double ra = ea.du * (py - ea.bv), rb = eb.du * (py - eb.bv), rc = ec.du * (py - ec.bv);
-    int xs = x0, xe = x1;
-    if (narrow) {
-      // E(x) = r - dv (x - bu) crosses 0 at bu + r / dv; inside lies left of it for dv > 0.
-      double lo = box.xlo, hi = box.xhi;
-      const auto cut = [&](const Edge& e, double r, double inv) {
-        if (e.dv == 0) return;
-        const double xc = e.bu + r * inv;
-        const double slack = 1e-6 * (1.0 + std::abs(xc));
-        if (e.dv > 0) hi = std::min(hi, std::floor(xc + slack));
-        else lo = std::max(lo, std::ceil(xc - slack));
-      };
-      cut(ea, ra, ia);
-      cut(eb, rb, ib);
-      cut(ec, rc, ic);
-      if (!(lo <= hi)) continue;
-      xs = int(lo);
-      xe = int(hi);
-    }
-    const __m256d rav = _mm256_set1_pd(ra), rbv = _mm256_set1_pd(rb), rcv = _mm256_set1_pd(rc);
-    const __m256d xev = _mm256_set1_pd(double(xe));
-    float* drow = depth + size_t(y) * size_t(width);
-    int32_t* lrow = labels ? labels + size_t(y) * size_t(width) : nullptr;
-    for (int x = xs; x <= xe; x += 4) {
-      const __m256d px = _mm256_add_pd(_mm256_set1_pd(double(x)), lanes);
-      const __m256d wa = _mm256_fmadd_pd(ndva, _mm256_sub_pd(px, bua), rav);
-      const __m256d wb = _mm256_fmadd_pd(ndvb, _mm256_sub_pd(px, bub), rbv);
-      const __m256d wc = _mm256_fmadd_pd(ndvc, _mm256_sub_pd(px, buc), rcv);
-      const __m256d in = _mm256_and_pd(
-          _mm256_and_pd(_mm256_cmp_pd(wa, tha, _CMP_GE_OQ), _mm256_cmp_pd(wb, thb, _CMP_GE_OQ)),
-          _mm256_and_pd(_mm256_cmp_pd(wc, thc, _CMP_GE_OQ), _mm256_cmp_pd(px, xev, _CMP_LE_OQ)));
-      const int bits = _mm256_movemask_pd(in);
-      if (bits == 0) continue;
-      const __m256d sum = _mm256_add_pd(_mm256_add_pd(wa, wb), wc);
-      const __m256d den = _mm256_fmadd_pd(wa, iza, _mm256_fmadd_pd(wb, izb, _mm256_mul_pd(wc, izc)));
-      const __m128 zf = _mm256_cvtpd_ps(_mm256_div_pd(sum, den));
-      if (x + 3 < width) {
-        // Whole 4-pixel store: lanes outside the triangle rewrite their own value, which is safe
-        // because a row belongs to one caller.
-        const __m128 cur = _mm_loadu_ps(drow + x);
-        const __m128 nearer = _mm_or_ps(_mm_cmpeq_ps(cur, zero), _mm_cmplt_ps(zf, cur));
-        const __m128 ok = _mm_and_ps(_mm_and_ps(nearer, _mm_cmple_ps(zf, far)),
-                                     _mm_load_ps(reinterpret_cast<const float*>(kLaneMask[bits])));
-        if (_mm_movemask_ps(ok) == 0) continue;
-        _mm_storeu_ps(drow + x, _mm_blendv_ps(cur, zf, ok));
-        if (lrow) {
-          const __m128i l = _mm_loadu_si128(reinterpret_cast<const __m128i*>(lrow + x));
-          _mm_storeu_si128(reinterpret_cast<__m128i*>(lrow + x), _mm_blendv_epi8(l, lab, _mm_castps_si128(ok)));
-        }
-      } else {
-        alignas(16) float zs[4];
-        _mm_store_ps(zs, zf);
-        for (int k = 0; k < 4; ++k) {
-          if (!(bits >> k & 1)) continue;
-          const float cur = drow[x + k];
-          if ((cur == 0.0f || zs[k] < cur) && zs[k] <= DepthRenderer::far_plane) {
-            drow[x + k] = zs[k];
-            if (lrow) lrow[x + k] = label;
-          }
-        }
-      }
-    }
-  }
-}
 
 // base[idx[0..3]] with plain loads (faster than vgatherdpd on the machines measured).
 inline __m256d load4(const double* base, const int32_t* idx) {
@@ -209,96 +90,7 @@ void fill_triangle(int width, int row_begin, int row_end, float* depth, int32_t*
                             width, row_begin, row_end);
   if (box.empty()) return;
   const double ou[3] = {u[0], u[2], u[1]}, ov[3] = {v[0], v[2], v[1]}, oiz[3] = {iz[0], iz[2], iz[1]};
-  raster_oriented(width, depth, labels, ou, ov, oiz, box, label);
-}
-
-// make_edge for four triangles at once (bit-identical: only exact operations).
-struct EdgeV {
-  __m256d du, dv, bu, bv, thr;
-};
-inline EdgeV make_edge_v(__m256d ui, __m256d vi, __m256d uj, __m256d vj) {
-  EdgeV e;
-  e.du = _mm256_sub_pd(uj, ui);
-  e.dv = _mm256_sub_pd(vj, vi);
-  const __m256d i_first = _mm256_or_pd(
-      _mm256_cmp_pd(ui, uj, _CMP_LT_OQ),
-      _mm256_and_pd(_mm256_cmp_pd(ui, uj, _CMP_EQ_OQ), _mm256_cmp_pd(vi, vj, _CMP_LT_OQ)));
-  e.bu = _mm256_blendv_pd(uj, ui, i_first);
-  e.bv = _mm256_blendv_pd(vj, vi, i_first);
-  const __m256d zero = _mm256_setzero_pd();
-  const __m256d top_left = _mm256_or_pd(
-      _mm256_cmp_pd(e.dv, zero, _CMP_LT_OQ),
-      _mm256_and_pd(_mm256_cmp_pd(e.dv, zero, _CMP_EQ_OQ), _mm256_cmp_pd(e.du, zero, _CMP_GT_OQ)));
-  e.thr = _mm256_andnot_pd(top_left, _mm256_set1_pd(DBL_MIN));
-  return e;
-}
-
-// Triangles whose box holds at most kSmallBox pixel centres (most of them at ROI resolutions) are
-// rasterised four at a time, one triangle per lane, visiting box pixel s = 0, 1, ... of every lane
-// together. The arithmetic per pixel is exactly raster_oriented's, so a triangle gives the same
-// bits whichever path draws it (the path depends on the band's clipping of its box).
-constexpr int kSmallBox = 8;
-
-struct Batch {
-  __m256d u0, u1, u2, v0, v1, v2, iz0, iz1, iz2;  // mesh order; oriented order is (0, 2, 1)
-  __m256d xlo, xhi, ylo, yhi;
-};
-
-__attribute__((noinline)) void raster_small(int width, float* depth, int32_t* labels, const Batch& b,
-                                            int lanes_mask, int32_t label) {
-  const EdgeV ea = make_edge_v(b.u2, b.v2, b.u1, b.v1);  // opposite A = vertex 0
-  const EdgeV eb = make_edge_v(b.u1, b.v1, b.u0, b.v0);  // opposite B = vertex 2
-  const EdgeV ec = make_edge_v(b.u0, b.v0, b.u2, b.v2);  // opposite C = vertex 1
-  const __m256d one = _mm256_set1_pd(1.0);
-  const __m256d w = _mm256_add_pd(_mm256_sub_pd(b.xhi, b.xlo), one);
-  const __m256d cnt = _mm256_mul_pd(w, _mm256_add_pd(_mm256_sub_pd(b.yhi, b.ylo), one));
-  const __m256d inv_w = _mm256_div_pd(one, w);
-  alignas(32) double cnts[4];
-  _mm256_store_pd(cnts, cnt);
-  int max_cnt = 0;
-  for (int k = 0; k < 4; ++k)
-    if (lanes_mask >> k & 1) max_cnt = std::max(max_cnt, int(cnts[k]));
-  const __m256d lane_sel = _mm256_castsi256_pd(_mm256_setr_epi64x(-int64_t(lanes_mask & 1), -int64_t(lanes_mask >> 1 & 1),
-                                                                  -int64_t(lanes_mask >> 2 & 1), -int64_t(lanes_mask >> 3 & 1)));
-  alignas(32) double xs[4], ys[4];
-  alignas(16) float zs[4];
-  for (int s = 0; s < max_cnt; ++s) {
-    const __m256d sv = _mm256_set1_pd(double(s));
-    // Box pixel s of each lane: row q = floor(s / w) (s + 0.5 keeps the quotient off integers).
-    const __m256d q = _mm256_floor_pd(_mm256_mul_pd(_mm256_add_pd(sv, _mm256_set1_pd(0.5)), inv_w));
-    const __m256d px = _mm256_add_pd(b.xlo, _mm256_sub_pd(sv, _mm256_mul_pd(q, w)));
-    const __m256d py = _mm256_add_pd(b.ylo, q);
-    const __m256d ra = _mm256_mul_pd(ea.du, _mm256_sub_pd(py, ea.bv));
-    const __m256d rb = _mm256_mul_pd(eb.du, _mm256_sub_pd(py, eb.bv));
-    const __m256d rc = _mm256_mul_pd(ec.du, _mm256_sub_pd(py, ec.bv));
-    const __m256d neg = _mm256_set1_pd(-0.0);
-    const __m256d wa = _mm256_fmadd_pd(_mm256_xor_pd(ea.dv, neg), _mm256_sub_pd(px, ea.bu), ra);
-    const __m256d wb = _mm256_fmadd_pd(_mm256_xor_pd(eb.dv, neg), _mm256_sub_pd(px, eb.bu), rb);
-    const __m256d wc = _mm256_fmadd_pd(_mm256_xor_pd(ec.dv, neg), _mm256_sub_pd(px, ec.bu), rc);
-    const __m256d in = _mm256_and_pd(
-        _mm256_and_pd(_mm256_cmp_pd(wa, ea.thr, _CMP_GE_OQ), _mm256_cmp_pd(wb, eb.thr, _CMP_GE_OQ)),
-        _mm256_and_pd(_mm256_cmp_pd(wc, ec.thr, _CMP_GE_OQ),
-                      _mm256_and_pd(lane_sel, _mm256_cmp_pd(sv, cnt, _CMP_LT_OQ))));
-    const int bits = _mm256_movemask_pd(in);
-    if (bits == 0) continue;
-    const __m256d sum = _mm256_add_pd(_mm256_add_pd(wa, wb), wc);
-    const __m256d den = _mm256_fmadd_pd(wa, b.iz0, _mm256_fmadd_pd(wb, b.iz2, _mm256_mul_pd(wc, b.iz1)));
-    _mm_store_ps(zs, _mm256_cvtpd_ps(_mm256_div_pd(sum, den)));
-    _mm256_store_pd(xs, px);
-    _mm256_store_pd(ys, py);
-    int todo = bits;
-    while (todo) {
-      const int k = __builtin_ctz(unsigned(todo));
-      todo &= todo - 1;
-      const size_t i = size_t(int64_t(ys[k])) * size_t(width) + size_t(int64_t(xs[k]));
-      const float zf = zs[k];
-      const float cur = depth[i];
-      if ((cur == 0.0f || zf < cur) && zf <= DepthRenderer::far_plane) {
-        depth[i] = zf;
-        if (labels) labels[i] = label;
-      }
-    }
-  }
+  raster::draw_oriented({depth, labels, width, row_end}, ou, ov, oiz, box, label);
 }
 
 }  // namespace
@@ -557,6 +349,7 @@ void Rasterizer::draw_triangles(const Target& t, const RenderItem& item, size_t 
   const __m256d xmin = _mm256_setzero_pd(), xmax = _mm256_set1_pd(double(t.width - 1));
   const __m256d ymin = _mm256_set1_pd(double(t.row_begin)), ymax = _mm256_set1_pd(double(t.row_end - 1));
   alignas(32) double bx[4][4];  // xlo, xhi, ylo, yhi per lane
+  const raster::Surface out{t.depth, t.labels, t.width, t.row_end};
   for (size_t first = 0; first < n; first += 4) {
     const size_t count = std::min<size_t>(4, n - first);
     const int32_t *j0 = s0 + first, *j1 = s1 + first, *j2 = s2 + first;
@@ -567,40 +360,53 @@ void Rasterizer::draw_triangles(const Target& t, const RenderItem& item, size_t 
     const __m256d front = _mm256_cmp_pd(area, _mm256_setzero_pd(), _CMP_LT_OQ);
     const int clip_bits = _mm256_movemask_pd(_mm256_cmp_pd(area, area, _CMP_UNORD_Q));  // u = NaN
     // min/max return their second operand when one is NaN; NaN lanes are never front anyway.
-    const __m256d xlo = _mm256_max_pd(_mm256_ceil_pd(_mm256_min_pd(u0, _mm256_min_pd(u1, u2))), xmin);
-    const __m256d xhi = _mm256_min_pd(_mm256_floor_pd(_mm256_max_pd(u0, _mm256_max_pd(u1, u2))), xmax);
-    const __m256d ylo = _mm256_max_pd(_mm256_ceil_pd(_mm256_min_pd(v0, _mm256_min_pd(v1, v2))), ymin);
-    const __m256d yhi = _mm256_min_pd(_mm256_floor_pd(_mm256_max_pd(v0, _mm256_max_pd(v1, v2))), ymax);
+    const __m256d uxlo = _mm256_ceil_pd(_mm256_min_pd(u0, _mm256_min_pd(u1, u2)));
+    const __m256d uxhi = _mm256_floor_pd(_mm256_max_pd(u0, _mm256_max_pd(u1, u2)));
+    const __m256d uylo = _mm256_ceil_pd(_mm256_min_pd(v0, _mm256_min_pd(v1, v2)));
+    const __m256d uyhi = _mm256_floor_pd(_mm256_max_pd(v0, _mm256_max_pd(v1, v2)));
+    const __m256d xlo = _mm256_max_pd(uxlo, xmin), xhi = _mm256_min_pd(uxhi, xmax);
+    const __m256d ylo = _mm256_max_pd(uylo, ymin), yhi = _mm256_min_pd(uyhi, ymax);
     const __m256d has_px = _mm256_and_pd(_mm256_cmp_pd(xlo, xhi, _CMP_LE_OQ), _mm256_cmp_pd(ylo, yhi, _CMP_LE_OQ));
     const int valid = (1 << count) - 1;
     int draw_bits = _mm256_movemask_pd(_mm256_and_pd(front, has_px)) & valid;
     int clipped = clip_bits & valid;
     if ((draw_bits | clipped) == 0) continue;
     const __m256d one = _mm256_set1_pd(1.0);
-    const __m256d box_px = _mm256_mul_pd(_mm256_add_pd(_mm256_sub_pd(xhi, xlo), one),
-                                         _mm256_add_pd(_mm256_sub_pd(yhi, ylo), one));
-    const int small = draw_bits & _mm256_movemask_pd(_mm256_cmp_pd(box_px, _mm256_set1_pd(kSmallBox), _CMP_LE_OQ));
+    // The kernel is chosen on the unclamped box, so that it does not depend on the crop or band.
+    const __m256d box_px = _mm256_mul_pd(_mm256_add_pd(_mm256_sub_pd(uxhi, uxlo), one),
+                                         _mm256_add_pd(_mm256_sub_pd(uyhi, uylo), one));
+    const int small =
+        draw_bits & _mm256_movemask_pd(_mm256_cmp_pd(box_px, _mm256_set1_pd(raster::kSmallBox), _CMP_LE_OQ));
+    raster::Batch bt;
+    bt.u0 = u0, bt.u1 = u1, bt.u2 = u2, bt.v0 = v0, bt.v1 = v1, bt.v2 = v2;
+    bt.iz0 = load4(iz, j0), bt.iz1 = load4(iz, j1), bt.iz2 = load4(iz, j2);
+    bt.xlo = xlo, bt.xhi = xhi, bt.ylo = ylo, bt.yhi = yhi;
+    bt.uxlo = uxlo, bt.uxhi = uxhi, bt.uylo = uylo, bt.uyhi = uyhi;
     if (small) {
-      Batch bt;
-      bt.u0 = u0, bt.u1 = u1, bt.u2 = u2, bt.v0 = v0, bt.v1 = v1, bt.v2 = v2;
-      bt.iz0 = load4(iz, j0), bt.iz1 = load4(iz, j1), bt.iz2 = load4(iz, j2);
-      bt.xlo = xlo, bt.xhi = xhi, bt.ylo = ylo, bt.yhi = yhi;
-      raster_small(t.width, t.depth, t.labels, bt, small, item.label);
+      raster::draw_small(out, bt, small, item.label);
       draw_bits &= ~small;
-      if ((draw_bits | clipped) == 0) continue;
     }
-    _mm256_store_pd(bx[0], xlo);
-    _mm256_store_pd(bx[1], xhi);
-    _mm256_store_pd(bx[2], ylo);
-    _mm256_store_pd(bx[3], yhi);
-    while (draw_bits) {
-      const int k = __builtin_ctz(unsigned(draw_bits));
-      draw_bits &= draw_bits - 1;
-      // Positive-area order (0, 2, 1), see fill_triangle.
-      const uint32_t a = uint32_t(j0[k]), b = uint32_t(j2[k]), c = uint32_t(j1[k]);
-      const double ou[3] = {u[a], u[b], u[c]}, ov[3] = {v[a], v[b], v[c]}, oiz[3] = {iz[a], iz[b], iz[c]};
-      raster_oriented(t.width, t.depth, t.labels, ou, ov, oiz, Box{bx[0][k], bx[1][k], bx[2][k], bx[3][k]},
-                      item.label);
+    if (draw_bits) {
+      raster::FloatBatch fb;
+      const int fast = raster::setup_float(bt, draw_bits, fb);
+      _mm256_store_pd(bx[0], xlo);
+      _mm256_store_pd(bx[1], xhi);
+      _mm256_store_pd(bx[2], ylo);
+      _mm256_store_pd(bx[3], yhi);
+      while (draw_bits) {
+        const int k = __builtin_ctz(unsigned(draw_bits));
+        draw_bits &= draw_bits - 1;
+        // Positive-area order (0, 2, 1), see fill_triangle.
+        const uint32_t a = uint32_t(j0[k]), b = uint32_t(j2[k]), c = uint32_t(j1[k]);
+        const double ou[3] = {u[a], u[b], u[c]}, ov[3] = {v[a], v[b], v[c]};
+        const Box box{bx[0][k], bx[1][k], bx[2][k], bx[3][k]};
+        if (fast >> k & 1) {
+          raster::draw_float(out, fb, k, ou, ov, box, item.label);
+        } else {
+          const double oiz[3] = {iz[a], iz[b], iz[c]};
+          raster::draw_exact(out, ou, ov, oiz, box, item.label);
+        }
+      }
     }
     while (clipped) {
       const int k = __builtin_ctz(unsigned(clipped));
