@@ -318,8 +318,13 @@ int setup_float(const Batch& b, int lanes_mask, FloatBatch& out) {
   return _mm256_movemask_pd(ok) & lanes_mask;
 }
 
-void draw_float(const Surface& out, const FloatBatch& f, int lane, const double* u, const double* v, const Box& box,
-                int32_t label) {
+namespace {
+
+// draw_float's tile loop for one tile shape (a compile-time constant, so that the tile loads and
+// stores and the lane arithmetic are specialised).
+template <int kShape>
+void float_tiles(const Surface& out, const FloatBatch& f, int lane, const double* u, const double* v, const Box& box,
+                 int32_t label) {
   const int width = out.width;
   float* const depth = out.depth;
   int32_t* const labels = out.labels;
@@ -336,8 +341,8 @@ void draw_float(const Surface& out, const FloatBatch& f, int lane, const double*
   const __m256 far = _mm256_set1_ps(DepthRenderer::far_plane);
   const int x0 = int(box.xlo), x1 = int(box.xhi), y0 = int(box.ylo), y1 = int(box.yhi);
   const int box_width = x1 - x0 + 1;
-  const int shape = box_width <= 1 ? 0 : box_width <= 2 ? 1 : box_width <= 4 ? 2 : 3;
-  const int tile_w = 1 << shape, tile_h = 8 >> shape;
+  constexpr int shape = kShape;
+  constexpr int tile_w = 1 << shape, tile_h = 8 >> shape;
   const __m256 ldx = _mm256_load_ps(kTileDx[shape]), ldy = _mm256_load_ps(kTileDy[shape]);
   const __m256 step = _mm256_set1_ps(float(tile_w));
   const __m256 ky_last = _mm256_set1_ps(float(double(y1) - oy));
@@ -417,6 +422,17 @@ void draw_float(const Surface& out, const FloatBatch& f, int lane, const double*
       }
     }
   }
+}
+
+}  // namespace
+
+void draw_float(const Surface& out, const FloatBatch& f, int lane, const double* u, const double* v, const Box& box,
+                int32_t label) {
+  const int box_width = int(box.xhi) - int(box.xlo) + 1;
+  if (box_width <= 1) float_tiles<0>(out, f, lane, u, v, box, label);
+  else if (box_width <= 2) float_tiles<1>(out, f, lane, u, v, box, label);
+  else if (box_width <= 4) float_tiles<2>(out, f, lane, u, v, box, label);
+  else float_tiles<3>(out, f, lane, u, v, box, label);
 }
 
 void draw_exact(const Surface& out, const double* u, const double* v, const double* iz, const Box& box,
