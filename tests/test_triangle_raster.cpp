@@ -16,7 +16,6 @@
 
 namespace {
 
-using srp::raster::Batch;
 using srp::raster::Box;
 using srp::raster::FloatBatch;
 using srp::raster::Surface;
@@ -39,16 +38,8 @@ Box box_of(const Triangle& t, int row_begin, int row_end) {
 
 // Whether setup_float admits the triangle (draw_oriented's one-lane batch).
 bool takes_float_kernel(const Triangle& t) {
-  Batch b;
-  b.u0 = _mm256_set1_pd(t.u[0]), b.u2 = _mm256_set1_pd(t.u[1]), b.u1 = _mm256_set1_pd(t.u[2]);
-  b.v0 = _mm256_set1_pd(t.v[0]), b.v2 = _mm256_set1_pd(t.v[1]), b.v1 = _mm256_set1_pd(t.v[2]);
-  b.iz0 = _mm256_set1_pd(t.iz[0]), b.iz2 = _mm256_set1_pd(t.iz[1]), b.iz1 = _mm256_set1_pd(t.iz[2]);
-  b.uxlo = _mm256_set1_pd(std::ceil(std::min({t.u[0], t.u[1], t.u[2]})));
-  b.uxhi = _mm256_set1_pd(std::floor(std::max({t.u[0], t.u[1], t.u[2]})));
-  b.uylo = _mm256_set1_pd(std::ceil(std::min({t.v[0], t.v[1], t.v[2]})));
-  b.uyhi = _mm256_set1_pd(std::floor(std::max({t.v[0], t.v[1], t.v[2]})));
   FloatBatch f;
-  return srp::raster::setup_float(b, 1, f) == 1;
+  return srp::raster::setup_float(srp::raster::one_triangle_batch(t.u, t.v, t.iz), 1, f) == 1;
 }
 
 // Puts the triangle in positive-area order; returns its area (times 2).

@@ -31,7 +31,7 @@
 // at 160x120 on the 5 000-triangle sphere of bench_render (thread CPU time, loaded 2-core machine):
 // scalar setup 69 us, + batch culling ~65, + small-box lanes ~58, + SIMD projection ~48; + the
 // float culling pass ~42, + loads instead of gathers ~32 us. The float kernel (session 9) took
-// DIGEST's median on clutter-6dof from 1.54 to 1.28 s per image (README "DIGEST configurations").
+// DIGEST's median on clutter-6dof from 1.57 to 1.22 s per image (README "DIGEST configurations").
 #include "render/cpu_rasterizer.hpp"
 
 #include "render/triangle_raster.hpp"

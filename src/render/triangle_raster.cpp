@@ -346,8 +346,8 @@ void float_tiles(const Surface& out, const FloatBatch& f, int lane, const double
   const __m256 ldx = _mm256_load_ps(kTileDx[shape]), ldy = _mm256_load_ps(kTileDy[shape]);
   const __m256 step = _mm256_set1_ps(float(tile_w));
   const __m256 ky_last = _mm256_set1_ps(float(double(y1) - oy));
-  // Wide boxes: one row per tile, narrowed to the span between the edge crossings.
-  const bool narrow = box_width >= 9;
+  // Wide boxes (shape 3 only: one row per tile): each row narrowed to the edge crossings.
+  const bool narrow = kShape == 3 && box_width >= 9;
   Edge e[3];
   double inv[3] = {0, 0, 0};
   if (narrow) {
@@ -501,10 +501,7 @@ void draw_small(const Surface& out, const Batch& b, int lanes_mask, int32_t labe
   }
 }
 
-
-// One triangle in positive-area order through the same setup as a batch (lane 0).
-void draw_oriented(const Surface& out, const double* u, const double* v, const double* iz, const Box& box,
-                   int32_t label) {
+Batch one_triangle_batch(const double* u, const double* v, const double* iz) {
   Batch b;
   b.u0 = _mm256_set1_pd(u[0]), b.u2 = _mm256_set1_pd(u[1]), b.u1 = _mm256_set1_pd(u[2]);
   b.v0 = _mm256_set1_pd(v[0]), b.v2 = _mm256_set1_pd(v[1]), b.v1 = _mm256_set1_pd(v[2]);
@@ -513,8 +510,14 @@ void draw_oriented(const Surface& out, const double* u, const double* v, const d
   b.uxhi = _mm256_set1_pd(std::floor(std::max(u[0], std::max(u[1], u[2]))));
   b.uylo = _mm256_set1_pd(std::ceil(std::min(v[0], std::min(v[1], v[2]))));
   b.uyhi = _mm256_set1_pd(std::floor(std::max(v[0], std::max(v[1], v[2]))));
+  return b;
+}
+
+// One triangle in positive-area order through the same setup as a batch (lane 0).
+void draw_oriented(const Surface& out, const double* u, const double* v, const double* iz, const Box& box,
+                   int32_t label) {
   FloatBatch f;
-  if (setup_float(b, 1, f)) draw_float(out, f, 0, u, v, box, label);
+  if (setup_float(one_triangle_batch(u, v, iz), 1, f)) draw_float(out, f, 0, u, v, box, label);
   else raster_exact(out.width, out.depth, out.labels, u, v, iz, box, label);
 }
 

@@ -47,6 +47,10 @@ struct Batch {
   __m256d uxlo, uxhi, uylo, uyhi;
 };
 
+// One triangle in positive-area order as lane 0 (and every other lane) of a batch; the band boxes
+// (xlo .. yhi) are left unset, as setup_float does not read them.
+Batch one_triangle_batch(const double* u, const double* v, const double* iz);
+
 // Draws the lanes of `b` set in lanes_mask (each a front face with at least one pixel centre in
 // its box) with exact double edge functions (the arithmetic of the all-double kernel).
 void draw_small(const Surface& out, const Batch& b, int lanes_mask, int32_t label);
