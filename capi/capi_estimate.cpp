@@ -94,6 +94,9 @@ srp::EstimateOptions estimate_options_from_c(const srp_estimate_options* in) {
   out.turn_check = o.turn_check == 1;
   out.table_support = o.table_support == 1;
   out.min_box_span = o.min_box_span;
+  if (o.refine_sweeps < 0 || o.refine_sweeps > 100)
+    srp::fail(SRP_E_INVALID_ARG, "options->refine_sweeps " + std::to_string(o.refine_sweeps) + " is outside 0..100 (0 = off)");
+  out.refine_sweeps = o.refine_sweeps;
   return out;
 }
 
@@ -119,6 +122,7 @@ SRP_API void srp_estimate_options_init(srp_estimate_options* options) {
   options->turn_check = d.turn_check ? 1 : 0;
   options->table_support = d.table_support ? 1 : 0;
   options->min_box_span = d.min_box_span;
+  options->refine_sweeps = d.refine_sweeps;
 }
 
 SRP_API srp_status srp_estimate(const srp_catalog* catalog, const srp_frame* frame, const srp_detection* detections,

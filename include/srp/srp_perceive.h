@@ -76,6 +76,10 @@ typedef struct srp_estimate_options {
   int32_t turn_check;
   int32_t table_support;
   double min_box_span;
+  /* Scene refinement (appended field): after each hypothesis's objects are estimated in sequence,
+   * every object is re-fitted by a local search on d with all the others in the background; this
+   * many sweeps over the objects, 0..100, default 1 (0 = off). */
+  int32_t refine_sweeps;
 } srp_estimate_options;
 
 SRP_API void srp_estimate_options_init(srp_estimate_options *options);

@@ -41,6 +41,7 @@ EstimateOptions estimate_options_from_args(const Args& args, PoseMode fallback_m
   o.coarse_fraction = args.get_double("coarse-fraction", o.coarse_fraction);
   o.fine_lod = args.get_int("fine-lod", o.fine_lod);
   o.min_box_span = args.get_double("min-box-span", o.min_box_span);
+  o.refine_sweeps = args.get_int("refine-sweeps", o.refine_sweeps);
   if (args.has("renderer")) o.render_backend = parse_backend(args.get("renderer"), "--renderer");
   if (args.has("full-frame")) o.full_frame = true;
   if (args.has("no-turn-check")) o.turn_check = false;
@@ -52,7 +53,7 @@ EstimateOptions estimate_options_from_args(const Args& args, PoseMode fallback_m
 std::set<std::string> estimate_option_names() {
   return {"mode",     "particles",       "iterations", "seed",           "threads",        "budget",
           "fine-particles", "roi-side", "coarse-roi-side", "coarse-lod", "coarse-fraction", "fine-lod",
-          "config", "renderer", "full-frame", "no-turn-check", "no-table-support", "min-box-span"};
+          "config", "renderer", "full-frame", "no-turn-check", "no-table-support", "min-box-span", "refine-sweeps"};
 }
 
 std::set<std::string> estimate_flag_names() { return {"full-frame", "no-turn-check", "no-table-support"}; }

@@ -32,7 +32,7 @@ const char* kUsage =
     "           [--budget SECONDS] [--fine-particles P] [--roi-side PX] [--coarse-roi-side PX]\n"
     "           [--coarse-lod K] [--coarse-fraction F] [--fine-lod K]\n"
     "           [--config default|reference] [--renderer cpu|osmesa] [--full-frame] [--no-turn-check]\n"
-    "           [--no-table-support] [--min-box-span F]\n"
+    "           [--no-table-support] [--min-box-span F] [--refine-sweeps N]\n"
     "                                        DIGEST on one frame: poses printed, scene JSON, overlay\n"
     "  bench DATASET [--out RESULTS.csv] [--detections FILE | --detector linemod [detector opts]\n"
     "        [--extra-detections E]] [--scenes N] [--images K] [estimate opts]\n"

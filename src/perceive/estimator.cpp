@@ -7,6 +7,7 @@
 #include "model/catalog.hpp"
 #include "perceive/likelihood.hpp"
 #include "perceive/particle_filter.hpp"
+#include "perceive/scene_refinement.hpp"
 #include "core/random.hpp"
 #include "perceive/table_plane.hpp"
 
@@ -40,6 +41,7 @@ void check_options(const EstimateOptions& o) {
     bad("fine_particles", "must be in [0, 1000000] (0 = particles; above particles means particles)");
   if (o.fine_lod < 0 || o.fine_lod > 16) bad("fine_lod", "must be in [0, 16]");
   if (!(o.min_box_span >= 0 && o.min_box_span <= 1)) bad("min_box_span", "must be in [0, 1] (0 = off)");
+  if (o.refine_sweeps < 0 || o.refine_sweeps > 100) bad("refine_sweeps", "must be in [0, 100] (0 = off)");
   if (o.render_backend != RenderBackend::Cpu && o.render_backend != RenderBackend::OSMesa)
     bad("render_backend", "must be the CPU rasterizer or OSMesa");
 }
@@ -157,7 +159,11 @@ EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, con
   for (const auto& h : hyps)
     for (size_t k = 1; k <= h.size(); ++k) prefixes.insert(std::vector<int>(h.begin(), h.begin() + long(k)));
   res.filters_needed_unshared = int(hyps.size()) * k_obj;
-  const double total_iters = double(prefixes.size()) * fs.iterations;
+  RefinementSettings refinement;
+  refinement.sweeps = options.refine_sweeps;
+  const double total_iters = double(prefixes.size()) * fs.iterations +
+                             double(hyps.size()) * k_obj * refinement.sweeps * refinement.rounds *
+                                 (fs.three_dof || refinement.half_turn_ratio <= 0 ? 1 : 4);  // a round counts as an iteration
 
   ThreadPool pool(options.threads);
   std::vector<FilterScratch> scratch(size_t(pool.size()));
@@ -204,6 +210,8 @@ EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, con
         item.label = int32_t(k);
         fixed.push_back(item);
       }
+      if (refine_scene(depth, camera, catalog, res.candidates, h, hr.objects, fs, refinement, pool, scratch, hook) > 0)
+        for (size_t k = 0; k < h.size(); ++k) fixed[k].camera_from_object = hr.objects[k].camera_from_object.cast<float>();
     } catch (const TimeoutSignal&) {
       res.timed_out = true;
       break;

@@ -1,5 +1,6 @@
 // DIGEST scene estimation: detections -> candidates -> hypotheses -> per-hypothesis sequential
-// particle filtering on rendered depth -> ranking. The internal C++ entry point behind srp_estimate.
+// particle filtering on rendered depth -> scene refinement (each object re-fitted with all the
+// others known, scene_refinement.hpp) -> ranking. The internal C++ entry point behind srp_estimate.
 //
 // Work shared between hypotheses: a hypothesis estimates its candidates in a fixed order (by
 // decreasing confidence), and the filter for its k-th candidate depends only on the ordered prefix
@@ -7,7 +8,7 @@
 // Results are cached by that ordered prefix, and the filter's random stream is derived from it
 // (not from the hypothesis index), so a cached result is bit-identical to a recomputed one: with m
 // candidates and N_c = 2, the C(m, 2) hypotheses need at most m - 1 first-object filters instead of
-// C(m, 2).
+// C(m, 2). The scene refinement needs a hypothesis's whole scene, so it runs once per hypothesis.
 //
 // Ranking: every hypothesis's final scene is rendered (finest LOD) over the union of ALL candidates'
 // boxes — the same pixels for every hypothesis, so the costs are comparable — sampled at most
@@ -75,6 +76,10 @@ struct EstimateOptions {
   // (README "DIGEST configurations").
   bool table_support = true;
   double min_box_span = 0.0;
+  // Scene refinement (scene_refinement.hpp): after each hypothesis's sequence, every object
+  // re-fitted by a local search on d with all the others in the background; this many sweeps over
+  // the objects (0 = off).
+  int refine_sweeps = 1;
   // How d is computed (particle_filter.hpp): the CPU rasterizer or OSMesa, into the ROI over a
   // background composited once (fast) or the whole frame with every fixed object per particle.
   RenderBackend render_backend = RenderBackend::Cpu;

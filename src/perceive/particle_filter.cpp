@@ -5,6 +5,8 @@
 #include "core/thread_pool.hpp"
 #include "model/catalog.hpp"
 #include "core/random.hpp"
+#include "perceive/pose_moves.hpp"
+#include "perceive/pose_scorer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,61 +25,6 @@ Box grow_box(const Box& box, double margin, int width, int height) {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-struct Particle {
-  Eigen::Vector3d t = Eigen::Vector3d::Zero();   // camera_from_object translation
-  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-};
-
-Pose to_pose(const Particle& p) {
-  Pose pose = Pose::Identity();
-  pose.linear() = p.q.toRotationMatrix();
-  pose.translation() = p.t;
-  return pose;
-}
-
-// A rotation vector's quaternion (exact for any angle).
-Eigen::Quaterniond exp_rotation(const Eigen::Vector3d& w) {
-  const double a = w.norm();
-  if (a < 1e-12) return Eigen::Quaterniond::Identity();
-  return Eigen::Quaterniond(Eigen::AngleAxisd(a, w / a));
-}
-
-// One fixed sampling level: the ROI view, its background render and the mesh to draw.
-struct Level {
-  RoiView view;
-  std::vector<float> background;
-  const Mesh* mesh = nullptr;
-  // The samples whose centres lie inside the detection box: columns [box_i0, box_i1), rows
-  // [box_j0, box_j1) of the view.
-  int box_i0 = 0, box_i1 = 0, box_j0 = 0, box_j1 = 0;
-  size_t box_samples() const { return size_t(box_i1 - box_i0) * size_t(box_j1 - box_j0); }
-};
-
-// The first sample index in [0, n) whose centre begin + (i + 0.5) * step is >= x.
-int first_sample_at(double x, int begin, double step, int n) {
-  return std::clamp(int(std::ceil((x - begin) / step - 0.5)), 0, n);
-}
-
-Level make_level(const DepthImage& depth, const Camera& camera, const Box& roi, const Box& detection, int max_side,
-                 const Mesh& mesh, const std::vector<RenderItem>& fixed, const FilterSettings& s, Rasterizer& rasterizer) {
-  Level lv;
-  int w = 0, h = 0;
-  roi_resolution(roi, max_side, w, h);
-  lv.view = make_roi_view(depth, camera, roi, w, h);
-  lv.background.assign(lv.view.size(), 0.f);
-  if (s.table_background) plane_depth(lv.view.camera, s.camera_from_table, lv.background.data());
-  if (!fixed.empty())
-    rasterizer.rasterize(lv.view.camera, fixed.data(), fixed.size(), lv.background.data(), nullptr);
-  lv.mesh = &mesh;
-  const Box& r = lv.view.box;
-  const double sx = double(r.w) / w, sy = double(r.h) / h;
-  lv.box_i0 = first_sample_at(detection.x, r.x, sx, w);
-  lv.box_i1 = first_sample_at(detection.x + detection.w, r.x, sx, w);
-  lv.box_j0 = first_sample_at(detection.y, r.y, sy, h);
-  lv.box_j1 = first_sample_at(detection.y + detection.h, r.y, sy, h);
-  return lv;
-}
 
 // The area-weighted centroid of a mesh's surface (object frame): a point on a curved object's
 // body, where its bounding box's centre may lie outside it (a banana's).
@@ -134,29 +81,8 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
   const double push_max = half.mean();
   const double diameter = model.diameter > 0 ? model.diameter : 2 * half.norm();
   const Pose table_from_camera = s.camera_from_table.inverse();
-  const Eigen::Vector3d table_up_cam = s.camera_from_table.linear().col(2);
-  const Eigen::Vector3d height_row = table_from_camera.linear().row(2).transpose();
-  const double height_offset = table_from_camera.translation().z();
   const Mesh& fine_mesh = model.mesh_at_lod(s.fine_lod);
-  // Table support: the fine mesh's vertices (object frame, SoA floats) and the table's height
-  // axis in camera coordinates; sink_cost is the term added to d (0 when not in use).
-  const bool support = s.table_support && s.table_background && (!s.three_dof || s.free_height);  // 3-DoF: on the table by construction
-  std::vector<float> vx, vy, vz;
-  if (support) {
-    vx.reserve(fine_mesh.vertices.size());
-    vy.reserve(fine_mesh.vertices.size());
-    vz.reserve(fine_mesh.vertices.size());
-    for (const auto& v : fine_mesh.vertices) vx.push_back(v.x()), vy.push_back(v.y()), vz.push_back(v.z());
-  }
-  auto sink_cost = [&](const Particle& p) {
-    if (!support || vx.empty()) return 0.0;
-    // Height above the table of object point v: (R^T h) . v + h . t + offset.
-    const Eigen::Vector3f a = (p.q.conjugate() * height_row).cast<float>();
-    float lowest = INFINITY;
-    for (size_t k = 0; k < vx.size(); ++k) lowest = std::min(lowest, a.x() * vx[k] + a.y() * vy[k] + a.z() * vz[k]);
-    const double sunk = -(double(lowest) + height_row.dot(p.t) + height_offset);
-    return sunk > s.table_sink_tolerance ? s.table_sink_weight * (sunk - s.table_sink_tolerance) : 0.0;
-  };
+  const TableSupport table_support = table_support_for(s, fine_mesh);
 
   // 6-DoF start orientations: a super-Fibonacci spiral over SO(3) (Alexa, CVPR 2022) turned by one
   // random rotation per filter, so that the first iteration's particles cover the orientations
@@ -171,7 +97,7 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     return (spiral_turn * q).normalized();
   };
   auto init_particle = [&](Rng& rng, size_t j) {
-    Particle p;
+    PoseParticle p;
     const Eigen::Vector3d& seed = seeds[rng.below(seeds.size())];
     const double push = rng.uniform(0.0, push_max);
     if (!s.three_dof) {
@@ -198,131 +124,33 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     }
     return p;
   };
-
-  auto diffuse = [&](const Particle& parent, Rng& rng, double sig_t, double sig_r) {
-    Particle p = parent;
-    if (!s.three_dof) {
-      const Eigen::Vector3d w(rng.normal() * sig_r, rng.normal() * sig_r, rng.normal() * sig_r);
-      const Eigen::Vector3d dt(rng.normal() * sig_t, rng.normal() * sig_t, rng.normal() * sig_t);
-      const Eigen::Vector3d c_before = parent.t + parent.q * centre;
-      p.q = (exp_rotation(w) * parent.q).normalized();
-      p.t = c_before + dt - p.q * centre;  // rotate about the box centre
-    } else {
-      const double dx = rng.normal() * sig_t, dy = rng.normal() * sig_t, dyaw = rng.normal() * sig_r;
-      const Eigen::Vector3d c_before = parent.t + parent.q * centre;
-      const Eigen::Quaterniond rq(Eigen::AngleAxisd(dyaw, table_up_cam));
-      p.q = (rq * parent.q).normalized();
-      const double dz = s.free_height ? rng.normal() * sig_t * 0.5 : 0.0;
-      const Eigen::Vector3d shift = s.camera_from_table.linear() * Eigen::Vector3d(dx, dy, dz);
-      p.t = c_before + shift - p.q * centre;
-    }
-    return p;
-  };
+  const PoseMoves moves = pose_moves_for(s, centre);
 
   // ---- Levels: coarse (small ROI) then fine (full ROI). -------------------------------------------
   const int n_iter = s.iterations;
   const int n_coarse = std::clamp(int(std::floor(n_iter * s.coarse_fraction)), 0, n_iter - 1);
   const Mesh& coarse_mesh = model.mesh_at_lod(s.coarse_lod);
-  // Full frame: the ROI at the image's own resolution, the fixed objects drawn with every particle.
-  const int full_side = std::max(roi.w, roi.h);
-  const std::vector<RenderItem> no_fixed;
-  const std::vector<RenderItem>& composited = s.full_frame ? no_fixed : fixed;
-  Level levels[2];
-  levels[1] = make_level(depth, camera, roi, candidate.box, s.full_frame ? full_side : s.roi_side, fine_mesh, composited, s, scratch[0].rasterizer);
-  if (n_coarse > 0)
-    levels[0] = make_level(depth, camera, roi, candidate.box, s.full_frame ? full_side : s.coarse_roi_side, coarse_mesh, composited, s,
-                           scratch[0].rasterizer);
-  const size_t roi_px = std::max(levels[0].view.size(), levels[1].view.size());  // the coarse ROI may be the larger
-  for (auto& sc : scratch) {
-    sc.depth.resize(std::max(sc.depth.size(), roi_px));
-    sc.columns.resize(std::max(sc.columns.size(), size_t(std::max(levels[0].view.camera.width, levels[1].view.camera.width))));
-  }
-  std::vector<float> frame_background;  // full frame: the table plane (or nothing) over the whole image
-  if (s.full_frame) {
-    frame_background.assign(size_t(camera.width) * size_t(camera.height), 0.f);
-    if (s.table_background) plane_depth(camera, s.camera_from_table, frame_background.data());
-    for (auto& sc : scratch) {
-      sc.frame.resize(frame_background.size());
-      sc.frame_labels.resize(frame_background.size());
-      sc.items.reserve(fixed.size() + 1);
-    }
-  }
-  if (s.backend == RenderBackend::OSMesa)
-    for (auto& sc : scratch) {
-      if (!sc.renderer) sc.renderer = make_renderer(RenderBackend::OSMesa);  // SRP_E_BACKEND without a context
-      sc.frame_labels.resize(std::max(sc.frame_labels.size(), roi_px));      // OSMesa writes labels too
-    }
-  auto draw = [&](FilterScratch& sc, const Camera& cam, const RenderItem* items, size_t count, float* buffer, int32_t* labels) {
-    if (s.backend == RenderBackend::OSMesa) sc.renderer->render(cam, items, count, buffer, labels);
-    else sc.rasterizer.rasterize(cam, items, count, buffer, labels);
-  };
+  PoseScorer scorer(depth, camera, fixed, s, table_support, scratch);
+  ScoringLevel levels[2];
+  levels[1] = scorer.make_level(roi, candidate.box, s.roi_side, fine_mesh);
+  if (n_coarse > 0) levels[0] = scorer.make_level(roi, candidate.box, s.coarse_roi_side, coarse_mesh);
 
   // Coarse-to-fine in the particle count too: the fine stage refines a cloud that the coarse stage
   // has already concentrated, so it may run fewer particles (resampled down at the switch).
   const size_t np_fine = s.fine_particles > 0 ? std::min(np, size_t(s.fine_particles)) : np;
   auto particles_at = [&](int it) { return it < n_coarse ? np : np_fine; };
-  std::vector<Particle> cur(np), parents(np);
+  std::vector<PoseParticle> cur(np), parents(np);
   std::vector<double> cost(np), logw(np);
   std::vector<uint32_t> pick(np);
   ObjectEstimate best;
   best.cost = INFINITY;
-  Particle best_particle;
+  PoseParticle best_particle;
 
-  // d of one particle at a level: rendered over the level's background in the scratch's buffer.
-  // Full frame: the whole scene drawn over the table plane, then the ROI's rows copied out.
-  auto particle_cost = [&](const Level& lv, const Particle& p, FilterScratch& sc) {
-    RenderItem item;
-    item.mesh = lv.mesh;
-    item.camera_from_object = to_pose(p).cast<float>();
-    item.label = int32_t(fixed.size());
-    // Where this object is the nearest surface (it changed the composited depth; full frame: it
-    // left its label), for the detection box's rows and columns that it reaches.
-    const bool span_check = s.min_box_span > 0 && lv.box_samples() > 0;
-    if (!s.full_frame) {
-      std::memcpy(sc.depth.data(), lv.background.data(), lv.view.size() * sizeof(float));
-      draw(sc, lv.view.camera, &item, 1, sc.depth.data(), s.backend == RenderBackend::OSMesa ? sc.frame_labels.data() : nullptr);
-    } else {
-      std::memcpy(sc.frame.data(), frame_background.data(), frame_background.size() * sizeof(float));
-      if (span_check) std::fill(sc.frame_labels.begin(), sc.frame_labels.end(), -1);
-      sc.items.assign(fixed.begin(), fixed.end());
-      sc.items.push_back(item);
-      draw(sc, camera, sc.items.data(), sc.items.size(), sc.frame.data(),
-           span_check || s.backend == RenderBackend::OSMesa ? sc.frame_labels.data() : nullptr);
-      const Box& b = lv.view.box;
-      for (int y = 0; y < b.h; ++y)
-        std::memcpy(sc.depth.data() + size_t(y) * size_t(b.w), sc.frame.data() + size_t(b.y + y) * size_t(camera.width) + size_t(b.x),
-                    size_t(b.w) * sizeof(float));
-    }
-    double cost = roi_cost(lv.view, sc.depth.data(), s.likelihood) + sink_cost(p);
-    if (span_check) {
-      const int vw = lv.view.camera.width;
-      const Box& b = lv.view.box;
-      auto drawn = [&](int i, int j) {
-        if (!s.full_frame) {
-          const size_t k = size_t(j) * size_t(vw) + size_t(i);
-          return sc.depth[k] != lv.background[k];
-        }
-        return sc.frame_labels[size_t(b.y + j) * size_t(camera.width) + size_t(b.x + i)] == item.label;
-      };
-      std::fill(sc.columns.begin() + lv.box_i0, sc.columns.begin() + lv.box_i1, uint8_t(0));
-      int rows = 0;
-      for (int j = lv.box_j0; j < lv.box_j1; ++j) {
-        bool any = false;
-        for (int i = lv.box_i0; i < lv.box_i1; ++i)
-          if (drawn(i, j)) any = true, sc.columns[size_t(i)] = 1;
-        rows += any;
-      }
-      int cols = 0;
-      for (int i = lv.box_i0; i < lv.box_i1; ++i) cols += sc.columns[size_t(i)];
-      const double span = std::min(double(rows) / double(lv.box_j1 - lv.box_j0), double(cols) / double(lv.box_i1 - lv.box_i0));
-      if (span < s.min_box_span) cost += s.likelihood.truncation * (1.0 - span / s.min_box_span);
-    }
-    return cost;
-  };
+  auto particle_cost = [&](const ScoringLevel& lv, const PoseParticle& p, FilterScratch& sc) { return scorer.cost(lv, p, sc); };
   const int flip_every = std::max(1, s.iterations / 10);
   for (int it = 0; it < n_iter; ++it) {
     if (hook) hook();
-    const Level& lv = levels[it < n_coarse ? 0 : 1];
+    const ScoringLevel& lv = levels[it < n_coarse ? 0 : 1];
     const size_t n = particles_at(it), n_next = particles_at(it + 1);
     const size_t grain = std::max<size_t>(8, n / size_t(4 * pool.size()) + 1);
     const double a = n_iter > 1 ? double(it) / double(n_iter - 1) : 1.0;
@@ -333,7 +161,7 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
       FilterScratch& sc = scratch[size_t(slot)];
       for (size_t j = b; j < e; ++j) {
         Rng rng(mix_seed(it_key, j));
-        cur[j] = it == 0 ? init_particle(rng, j) : diffuse(parents[j], rng, sig_t, sig_r);
+        cur[j] = it == 0 ? init_particle(rng, j) : moves.diffuse(parents[j], rng, sig_t, sig_r);
         cost[j] = particle_cost(lv, cur[j], sc);
       }
     });
@@ -346,11 +174,8 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     // tenth of the run the best particle's three half-turns about its box centre are scored, and
     // a better one takes its place (and so the resampling).
     if (!s.three_dof && it > 0 && it % flip_every == 0) {
-      const Eigen::Vector3d c = cur[jbest].t + cur[jbest].q * centre;
       for (int axis = 0; axis < 3; ++axis) {
-        Particle f = cur[jbest];
-        f.q = (cur[jbest].q * Eigen::Quaterniond(Eigen::AngleAxisd(kPi, Eigen::Vector3d::Unit(axis)))).normalized();
-        f.t = c - f.q * centre;
+        const PoseParticle f = moves.half_turn(cur[jbest], axis);
         const double fc = particle_cost(lv, f, scratch[0]);
         if (fc < cost[jbest]) cur[jbest] = f, cost[jbest] = fc;
       }
@@ -401,14 +226,9 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
   // ---- Turn check (6-DoF): the best pose against its turned alternatives on a wider ROI. -----------
   if (!s.three_dof && s.turn_check && std::isfinite(best.cost)) {
     const Box wide_roi = grow_box(candidate.box, s.turn_check_margin, depth.width, depth.height);
-    const int wide_side = s.full_frame ? std::max(wide_roi.w, wide_roi.h) : std::max(s.turn_check_side, s.roi_side);
-    const Level wide = make_level(depth, camera, wide_roi, candidate.box, wide_side, fine_mesh, composited, s, scratch[0].rasterizer);
-    for (auto& sc : scratch) {
-      sc.depth.resize(std::max(sc.depth.size(), wide.view.size()));
-      sc.columns.resize(std::max(sc.columns.size(), size_t(wide.view.camera.width)));
-    }
+    const ScoringLevel wide = scorer.make_level(wide_roi, candidate.box, std::max(s.turn_check_side, s.roi_side), fine_mesh);
     // The centroid of the points a pose shows in the fine ROI (its object drawn alone).
-    auto shown_centroid = [&](const Particle& p, FilterScratch& sc) -> std::optional<Eigen::Vector3d> {
+    auto shown_centroid = [&](const PoseParticle& p, FilterScratch& sc) -> std::optional<Eigen::Vector3d> {
       const RoiView& v = levels[1].view;
       std::fill(sc.depth.begin(), sc.depth.begin() + long(v.size()), 0.f);
       RenderItem item;
@@ -432,13 +252,13 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     const std::optional<Eigen::Vector3d> best_shown = shown_centroid(best_particle, scratch[0]);
     const int steps = std::max(2, s.turn_check_steps);
     const size_t n_turns = 3 * size_t(steps - 1);
-    std::vector<Particle> turned(n_turns);
+    std::vector<PoseParticle> turned(n_turns);
     std::vector<double> turned_cost(n_turns);
     pool.parallel_for(n_turns, 1, [&](size_t b, size_t e, int slot) {
       FilterScratch& sc = scratch[size_t(slot)];
       for (size_t k = b; k < e; ++k) {
         const int axis = int(k) / (steps - 1), step = int(k) % (steps - 1) + 1;
-        Particle& f = turned[k];
+        PoseParticle& f = turned[k];
         f.q = (best_particle.q * Eigen::Quaterniond(Eigen::AngleAxisd(2 * kPi * step / steps, Eigen::Vector3d::Unit(axis))))
                   .normalized();
         f.t = c - f.q * pivot;
@@ -454,13 +274,13 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     const size_t keep = std::min(n_turns, size_t(std::max(0, s.turn_check_refined)));
     std::partial_sort(order.begin(), order.begin() + long(keep), order.end(),
                       [&](size_t a, size_t b) { return turned_cost[a] < turned_cost[b] || (turned_cost[a] == turned_cost[b] && a < b); });
-    std::vector<Particle> draws(size_t(std::max(1, s.turn_check_draws)));
+    std::vector<PoseParticle> draws(size_t(std::max(1, s.turn_check_draws)));
     std::vector<double> draw_costs(draws.size());
     const uint64_t check_key = mix_seed(stream_key, 0x7C4Eull);
-    Particle chosen = best_particle;
+    PoseParticle chosen = best_particle;
     double chosen_wide = particle_cost(wide, best_particle, scratch[0]), chosen_fine = best.cost;
     for (size_t r = 0; r < keep; ++r) {
-      Particle f = turned[order[r]];
+      PoseParticle f = turned[order[r]];
       double fc = turned_cost[order[r]];
       for (int round = 0; round < s.turn_check_rounds; ++round) {
         const double shrink = std::pow(0.6, round);
@@ -468,7 +288,7 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
         pool.parallel_for(draws.size(), 1, [&](size_t b, size_t e, int slot) {
           for (size_t j = b; j < e; ++j) {
             Rng rng(mix_seed(round_key, j));
-            draws[j] = diffuse(f, rng, diameter * s.turn_check_sigma_t * shrink, s.turn_check_sigma_r * shrink);
+            draws[j] = moves.diffuse(f, rng, diameter * s.turn_check_sigma_t * shrink, s.turn_check_sigma_r * shrink);
             draw_costs[j] = particle_cost(levels[1], draws[j], scratch[size_t(slot)]);
           }
         });

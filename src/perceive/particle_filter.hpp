@@ -55,6 +55,7 @@
 #include "core/pose.hpp"
 #include "perceive/hypotheses.hpp"
 #include "perceive/likelihood.hpp"
+#include "perceive/pose_scorer.hpp"
 #include "render/cpu_rasterizer.hpp"
 #include "render/renderer.hpp"
 
@@ -128,19 +129,6 @@ struct FilterSettings {
   // The reference configuration (see the top of this file).
   RenderBackend backend = RenderBackend::Cpu;
   bool full_frame = false;
-};
-
-// Per-thread scratch: a rasterizer and a depth buffer (grown once, reused); for the reference
-// configuration also its OSMesa renderer (made on first use), a full-frame depth and label buffer
-// and the list of items drawn per particle.
-struct FilterScratch {
-  Rasterizer rasterizer;
-  std::vector<float> depth;
-  std::unique_ptr<DepthRenderer> renderer;
-  std::vector<float> frame;
-  std::vector<int32_t> frame_labels;
-  std::vector<RenderItem> items;
-  std::vector<uint8_t> columns;  // per sample column of a view: reached by the silhouette
 };
 
 struct ObjectEstimate {

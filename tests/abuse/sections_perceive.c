@@ -54,6 +54,8 @@ void section_estimate(void) {
       P_F64(srp_estimate_options, min_box_span, NAN, "min_box_span"),
       P_F64(srp_estimate_options, min_box_span, 1.5, "min_box_span"),
       P_F64(srp_estimate_options, min_box_span, -0.1, "min_box_span"),
+      P_I32(srp_estimate_options, refine_sweeps, -1, "refine_sweeps"),
+      P_I32(srp_estimate_options, refine_sweeps, 101, "refine_sweeps"),
   };
   static const poke bad_detections[] = {
       P_F64(srp_detection, x, NAN, "x"),

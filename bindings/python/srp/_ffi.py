@@ -289,7 +289,8 @@ class srp_estimate_options(Structure):
                 ("timeout_returns_best", c_int32), ("max_hypotheses", c_int32),
                 ("progress", srp_progress_fn), ("progress_user", c_void_p),
                 ("renderer", srp_render_backend), ("full_frame", c_int32),
-                ("turn_check", c_int32), ("table_support", c_int32), ("min_box_span", c_double)]
+                ("turn_check", c_int32), ("table_support", c_int32), ("min_box_span", c_double),
+                ("refine_sweeps", c_int32)]
 
 
 class srp_estimate_info(Structure):

@@ -181,7 +181,7 @@ class EstimateOptions(Options, _ffi.srp_estimate_options):
     """srp_estimate_options, filled by srp_estimate_options_init. Fields: mode (SRP_MODE_*),
     particles, iterations, lambda_ (the header's `lambda`), truncation, seed, threads,
     time_budget_s, timeout_returns_best, max_hypotheses, renderer (SRP_RENDER_*), full_frame,
-    turn_check, table_support, min_box_span.
+    turn_check, table_support, min_box_span, refine_sweeps.
     Pass a progress callable to estimate()
     rather than setting progress/progress_user."""
     _init = "srp_estimate_options_init"

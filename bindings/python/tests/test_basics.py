@@ -81,7 +81,7 @@ def test_options_structs():
     assert o.struct_size == ctypes.sizeof(_ffi.srp_estimate_options)
     assert o.particles == 10 and getattr(o, "lambda") == 1000.0
     assert o.iterations == 400  # from srp_estimate_options_init
-    assert o.turn_check == 1 and o.table_support == 1 and o.min_box_span == 0.0
+    assert o.turn_check == 1 and o.table_support == 1 and o.min_box_span == 0.0 and o.refine_sweeps == 1
     r = srp.RenderOptions()
     assert r.struct_size == ctypes.sizeof(_ffi.srp_render_options) and r.backend == srp.SRP_RENDER_CPU
     assert list(srp.CatalogOptions().lod_triangles)[:2] == [1000, 300]

@@ -278,6 +278,7 @@ c_structs! {
         pub progress: srp_progress_fn, pub progress_user: *mut c_void,
         pub renderer: srp_render_backend, pub full_frame: i32,
         pub turn_check: i32, pub table_support: i32, pub min_box_span: f64,
+        pub refine_sweeps: i32,
     }
     pub struct srp_estimate_info {
         pub struct_size: u32, pub num_hypotheses: i32, pub best_hypothesis: i32,

@@ -1,0 +1,65 @@
+// The scene refinement of DIGEST: after a hypothesis's objects have been estimated in sequence,
+// each one is looked at again with ALL the others in the background.
+//
+// Why: the sequence fixes only the objects before it. An object estimated before the one standing
+// in front of it sees that occluder's pixels as unexplained, and a pose that covers some of them
+// with its own surface wins. ycbv-dev scene 2, image 1: the wood block, estimated first, settles
+// 3 cm towards the objects in front of it (17 of 20 frames with seed 1). On its wide ROI, with the
+// other objects at their true poses, its true pose has d = 0.0042 against 0.0058 for that
+// estimate; with the table alone, 0.0090 against 0.0087. The paper's order (by detection
+// confidence) stays; this is the local refinement on the same d that issue 5 allows.
+//
+// How: for each object in the hypothesis's order (a sweep; `sweeps` of them), its ROI is the
+// detection box grown by `margin` (the turn check's wide ROI, the neighbours' parts included)
+// sampled at `side` pixels, over a background of the table plane and every other object at its
+// current pose (fine LOD). A compass search on d (plus the table-support prior): each round tries
+// a step forwards and backwards along each coordinate (6-DoF: along and about the object's x, y,
+// z, turns about its box centre; 3-DoF: table x, y and yaw, and the height when free), moves to
+// the best try if it lowers d, and then scales the steps by `expand` (it moved) or `contract` (it
+// did not). 6-DoF, the search also starts from those of the pose's half-turns about its box centre
+// that d finds nearly as good (`half_turn_ratio`): a box or a block turned end over end is
+// nearly the same shape, and only the right one fits once its neighbours are known. The lowest d
+// wins; the returned pose is never worse than the given one on that ROI and background.
+//
+// Deterministic: no random draws, each try is scored on its own, ties go to the first try; the
+// result does not depend on the number of threads. Cancellation and the time budget are checked
+// once per round through the hook.
+#pragma once
+
+#include "core/camera.hpp"
+#include "core/image.hpp"
+#include "core/scene.hpp"
+#include "perceive/hypotheses.hpp"
+#include "perceive/particle_filter.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace srp {
+
+class Catalog;
+class ThreadPool;
+
+struct RefinementSettings {
+  int sweeps = 1;           // passes over the objects; 0 = off
+  int rounds = 40;          // compass-search rounds per object, start and sweep (at most)
+  double step_t = 0.05;     // first translation step, as a fraction of the object's diameter
+  double step_r = 0.1;      // first rotation step, radians
+  double expand = 1.5;      // the steps after a round that moved ...
+  double contract = 0.5;    // ... and after one that did not
+  double max_step = 4;      // the steps stay within this many times the first ones
+  double min_step = 1.0 / 32;  // a search ends when a round fails with steps below this many times the first
+  double half_turn_ratio = 1.3;  // 6-DoF: half-turns with d <= this * the pose's d are searched too (0 = none)
+  double margin = 0.3;      // the ROI: the detection box grown by this on each side
+  int side = 128;           // ... sampled at max(this, FilterSettings::roi_side) px on its long side
+};
+
+// Refines objects[k], the estimate of candidates[hypothesis[k]], in place. `filter` supplies the
+// likelihood, the table, the mode (3-DoF / free height), the fine LOD and the rendering path.
+// scratch.size() >= pool.size(). Returns the number of moves accepted.
+int refine_scene(const DepthImage& depth, const Camera& camera, const Catalog& catalog,
+                 const std::vector<Candidate>& candidates, const Hypothesis& hypothesis,
+                 std::vector<SceneObject>& objects, const FilterSettings& filter, const RefinementSettings& settings,
+                 ThreadPool& pool, std::vector<FilterScratch>& scratch, const IterationHook& hook);
+
+}  // namespace srp
