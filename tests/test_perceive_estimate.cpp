@@ -33,8 +33,8 @@ EstimateOptions small_budget() {
   return o;
 }
 
-// Each object alone on the table, to 5 mm (and to 5 degrees unless check_rotation is false).
-void single_object_check(PoseMode mode, std::vector<int> ids, bool check_rotation = true) {
+// Each object alone on the table, to 5 mm and 5 degrees.
+void single_object_check(PoseMode mode, std::vector<int> ids) {
   const Camera cam = test_camera();
   const Pose cft = camera_from_table_looking_down(0.8, 50);
   for (int id : ids) {
@@ -52,7 +52,7 @@ void single_object_check(PoseMode mode, std::vector<int> ids, bool check_rotatio
     std::printf("object %d: dt = %.2f mm, dr = %.2f deg, score %.3f, %.2f s\n", id, e.translation * 1000,
                 e.rotation / kDeg, r.scene.objects[0].score, secs);
     EXPECT_LT(e.translation, 0.005) << "object " << id;
-    if (check_rotation) EXPECT_LT(e.rotation, 5 * kDeg) << "object " << id;
+    EXPECT_LT(e.rotation, 5 * kDeg) << "object " << id;
   }
 }
 
@@ -61,15 +61,12 @@ void single_object_check(PoseMode mode, std::vector<int> ids, bool check_rotatio
 // the can's top/bottom near-symmetry (a flipped can explains the depth as well: 0.999 inlier score) and
 // the mug's yaw, which hangs on its thin handle and is often missed from a uniform SO(3) start.
 TEST(PerceiveEstimate, SingleObjectSixDofWithinMillimetres) { single_object_check(PoseMode::SixDof, {7, 5}); }
-// 3-DoF: the box (its yaw fixed up to its half-turn) and the can.
-TEST(PerceiveEstimate, SingleObjectThreeDofWithinMillimetres) { single_object_check(PoseMode::ThreeDof, {7, 6}); }
-// The mug in 3-DoF: its position, not its yaw. The yaw hangs on the thin handle, and the yaws that
-// hide the handle behind the body are a deep local optimum (here d 0.0020 against the true yaw's
-// 0.0011, which rises above 0.0028 within 4 degrees): at this budget and at the default one, 2 of
-// 10 seeds find it (before and after the float raster kernel; session 9 note).
-TEST(PerceiveEstimate, MugThreeDofPositionWithinMillimetres) {
-  single_object_check(PoseMode::ThreeDof, {4}, /*check_rotation=*/false);
-}
+// 3-DoF: the box (its yaw fixed up to its half-turn), the can, and the mug, whose yaw hangs on its
+// thin handle: the yaws that hide the handle behind the body are a deep local optimum (d 0.0020
+// against the true yaw's 0.0011, which rises above 0.0028 within 4 degrees), which the filter alone
+// left in 9 of 10 seeds; the scene refinement's yaw turns about the body find it (10 of 10 seeds,
+// session 10 note).
+TEST(PerceiveEstimate, SingleObjectThreeDofWithinMillimetres) { single_object_check(PoseMode::ThreeDof, {7, 6, 4}); }
 
 }  // namespace
 }  // namespace srp

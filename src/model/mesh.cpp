@@ -56,6 +56,19 @@ double exact_diameter(const std::vector<Eigen::Vector3f>& pts) {
 
 }  // namespace
 
+Eigen::Vector3d Mesh::surface_centroid() const {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double area = 0;
+  for (const auto& t : triangles) {
+    const Eigen::Vector3d a = vertices[t[0]].cast<double>(), b = vertices[t[1]].cast<double>(),
+                          c = vertices[t[2]].cast<double>();
+    const double w = 0.5 * (b - a).cross(c - a).norm();
+    sum += w * (a + b + c) / 3.0;
+    area += w;
+  }
+  return area > 0 ? Eigen::Vector3d(sum / area) : bounds().center();
+}
+
 double Mesh::diameter() const {
   if (vertices.size() <= kExactDiameterLimit) return exact_diameter(vertices);
   // The two ends of the diameter are extreme along the direction joining them. Collecting the

@@ -21,6 +21,10 @@ struct Mesh {
   Eigen::AlignedBox3d bounds() const;
   double diameter() const;  // largest distance between two vertices (exact for < 20k vertices,
                             // else over the convex-hull-ish extreme points; within 1 %)
+  // The area-weighted centroid of the surface (object frame): a point on a curved object's body,
+  // where its bounding box's centre may lie outside it (a banana's), and near a mug's body axis
+  // (the handle's area is small). The bounds' centre for a mesh without area.
+  Eigen::Vector3d surface_centroid() const;
 };
 
 // Loads `path` with assimp, merging every sub-mesh, applying node transforms, scaling by

@@ -162,8 +162,8 @@ EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, con
   RefinementSettings refinement;
   refinement.sweeps = options.refine_sweeps;
   const double total_iters = double(prefixes.size()) * fs.iterations +
-                             double(hyps.size()) * k_obj * refinement.sweeps * refinement.rounds *
-                                 (fs.three_dof || refinement.half_turn_ratio <= 0 ? 1 : 4);  // a round counts as an iteration
+                             double(hyps.size()) * k_obj * refinement.sweeps *
+                                 refinement_round_bound(refinement, fs.three_dof);  // a round counts as an iteration
 
   ThreadPool pool(options.threads);
   std::vector<FilterScratch> scratch(size_t(pool.size()));

@@ -26,20 +26,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// The area-weighted centroid of a mesh's surface (object frame): a point on a curved object's
-// body, where its bounding box's centre may lie outside it (a banana's).
-Eigen::Vector3d surface_centroid(const Mesh& mesh) {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  double area = 0;
-  for (const auto& t : mesh.triangles) {
-    const Eigen::Vector3d a = mesh.vertices[t[0]].cast<double>(), b = mesh.vertices[t[1]].cast<double>(),
-                          c = mesh.vertices[t[2]].cast<double>();
-    const double w = 0.5 * (b - a).cross(c - a).norm();
-    sum += w * (a + b + c) / 3.0;
-    area += w;
-  }
-  return area > 0 ? Eigen::Vector3d(sum / area) : mesh.bounds().center();
-}
 
 }  // namespace
 
@@ -247,7 +233,7 @@ ObjectEstimate filter_object(const DepthImage& depth, const Camera& camera, cons
     };
     // Each turn is about the surface's centroid (on a curved object, a banana, the box centre lies
     // off the body), then shifted so that it shows its surface where the best pose shows its own.
-    const Eigen::Vector3d pivot = surface_centroid(fine_mesh);
+    const Eigen::Vector3d pivot = fine_mesh.surface_centroid();
     const Eigen::Vector3d c = best_particle.t + best_particle.q * pivot;
     const std::optional<Eigen::Vector3d> best_shown = shown_centroid(best_particle, scratch[0]);
     const int steps = std::max(2, s.turn_check_steps);

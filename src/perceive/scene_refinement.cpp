@@ -8,8 +8,21 @@
 #include "perceive/pose_scorer.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace srp {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace
+
+int refinement_round_bound(const RefinementSettings& rs, bool three_dof) {
+  const int starts = three_dof ? std::max(1, rs.yaw_turns) : (rs.half_turn_ratio > 0 ? 4 : 1);
+  const int finalists = std::max(1, rs.finalists);
+  return starts > finalists ? starts * rs.screen_rounds + finalists * std::max(0, rs.rounds - rs.screen_rounds)
+                            : starts * rs.rounds;
+}
 
 int refine_scene(const DepthImage& depth, const Camera& camera, const Catalog& catalog,
                  const std::vector<Candidate>& candidates, const Hypothesis& hypothesis,
@@ -20,8 +33,16 @@ int refine_scene(const DepthImage& depth, const Camera& camera, const Catalog& c
   if (rs.sweeps <= 0 || rs.rounds <= 0) return 0;
   std::vector<RenderItem> others;
   others.reserve(objects.size());
-  std::vector<PoseParticle> tries;
+  std::vector<PoseParticle> tries, starts;
   std::vector<double> try_costs;
+  struct Search {
+    PoseParticle pose;
+    double cost;
+    double step_t, step_r;
+    int rounds;
+    bool converged;
+  };
+  std::vector<Search> searches;
   int improved = 0;
   for (int sweep = 0; sweep < rs.sweeps; ++sweep)
     for (size_t k = 0; k < objects.size(); ++k) {
@@ -53,40 +74,62 @@ int refine_scene(const DepthImage& depth, const Camera& camera, const Catalog& c
       // z) that d finds nearly as good; each gets the search, the lowest d wins.
       const PoseParticle given = to_particle(objects[k].camera_from_object);
       const double given_cost = scorer.cost(level, given, scratch[0]);
-      std::vector<PoseParticle> starts{given};
-      std::vector<double> start_costs{given_cost};
+      starts.assign(1, given);
       if (!s.three_dof && rs.half_turn_ratio > 0) {
         for (int axis = 0; axis < 3; ++axis) {
           const PoseParticle f = moves.half_turn(given, axis);
           const double fc = scorer.cost(level, f, scratch[0]);
-          if (fc <= rs.half_turn_ratio * given_cost) starts.push_back(f), start_costs.push_back(fc);
+          if (fc <= rs.half_turn_ratio * given_cost) starts.push_back(f);
         }
       }
-      PoseParticle chosen = given;
-      double chosen_cost = given_cost;
-      for (size_t st = 0; st < starts.size(); ++st) {
-        PoseParticle current = starts[st];
-        double current_cost = start_costs[st];
-        double step_t = rs.step_t * diameter, step_r = rs.step_r;
-        for (int round = 0; round < rs.rounds; ++round) {
+      if (s.three_dof && rs.yaw_turns > 1) {
+        // About the vertical through the surface centroid, near a mug's body axis: turned about
+        // its box centre, the body itself would move by a centimetre or two.
+        PoseMoves about_body = moves;
+        about_body.pivot = mesh.surface_centroid();
+        for (int t = 1; t < rs.yaw_turns; ++t) starts.push_back(about_body.step(given, 2, 2 * kPi * t / rs.yaw_turns));
+      }
+
+      // Compass search from each start: a step forwards and backwards along each coordinate per
+      // round. With more starts than `finalists`, all get screen_rounds rounds first and only the
+      // finalists with the lowest d go on (the others' steps would be spent in worse optima).
+      searches.clear();
+      for (const PoseParticle& p : starts) searches.push_back({p, INFINITY, rs.step_t * diameter, rs.step_r, 0, false});
+      searches[0].cost = given_cost;
+      pool.parallel_for(searches.size() - 1, 1, [&](size_t b, size_t e, int slot) {
+        for (size_t i = b + 1; i < e + 1; ++i) searches[i].cost = scorer.cost(level, searches[i].pose, scratch[size_t(slot)]);
+      });
+      auto run = [&](Search& sr, int until_round) {
+        for (; sr.rounds < until_round && !sr.converged; ++sr.rounds) {
           if (hook) hook();
-          // Compass search: a step forwards and backwards along each coordinate.
           pool.parallel_for(n_tries, 1, [&](size_t b, size_t e, int slot) {
             for (size_t j = b; j < e; ++j) {
               const int index = int(j / 2);
-              tries[j] = moves.step(current, index, (j % 2 ? -1.0 : 1.0) * (moves.step_turns(index) ? step_r : step_t));
+              tries[j] = moves.step(sr.pose, index, (j % 2 ? -1.0 : 1.0) * (moves.step_turns(index) ? sr.step_r : sr.step_t));
               try_costs[j] = scorer.cost(level, tries[j], scratch[size_t(slot)]);
             }
           });
           const size_t jb = size_t(std::min_element(try_costs.begin(), try_costs.end()) - try_costs.begin());
-          const bool moved = try_costs[jb] < current_cost;
-          if (moved) current = tries[jb], current_cost = try_costs[jb];
+          const bool moved = try_costs[jb] < sr.cost;
+          if (moved) sr.pose = tries[jb], sr.cost = try_costs[jb];
           const double f = moved ? rs.expand : rs.contract;
-          step_t = std::min(step_t * f, rs.max_step * rs.step_t * diameter);  // far moves, but not across the scene
-          step_r = std::min(step_r * f, rs.max_step * rs.step_r);
-          if (!moved && step_t < rs.min_step * rs.step_t * diameter) break;  // converged
+          sr.step_t = std::min(sr.step_t * f, rs.max_step * rs.step_t * diameter);  // far moves, but not across the scene
+          sr.step_r = std::min(sr.step_r * f, rs.max_step * rs.step_r);
+          sr.converged = !moved && sr.step_t < rs.min_step * rs.step_t * diameter;
         }
-        if (current_cost < chosen_cost) chosen = current, chosen_cost = current_cost;
+      };
+      const size_t finalists = size_t(std::max(1, rs.finalists));
+      if (searches.size() > finalists) {
+        for (Search& sr : searches) run(sr, rs.screen_rounds);
+        // Stable: ties keep the earlier start (the given pose first).
+        std::stable_sort(searches.begin(), searches.end(), [](const Search& a, const Search& b) { return a.cost < b.cost; });
+        searches.resize(finalists);
+      }
+      PoseParticle chosen = given;
+      double chosen_cost = given_cost;
+      for (Search& sr : searches) {
+        run(sr, rs.rounds);
+        if (sr.cost < chosen_cost) chosen = sr.pose, chosen_cost = sr.cost;
       }
       if (chosen_cost < given_cost) ++improved;
       objects[k].camera_from_object = to_pose(chosen);

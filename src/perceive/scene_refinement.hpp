@@ -16,10 +16,15 @@
 // a step forwards and backwards along each coordinate (6-DoF: along and about the object's x, y,
 // z, turns about its box centre; 3-DoF: table x, y and yaw, and the height when free), moves to
 // the best try if it lowers d, and then scales the steps by `expand` (it moved) or `contract` (it
-// did not). 6-DoF, the search also starts from those of the pose's half-turns about its box centre
-// that d finds nearly as good (`half_turn_ratio`): a box or a block turned end over end is
-// nearly the same shape, and only the right one fits once its neighbours are known. The lowest d
-// wins; the returned pose is never worse than the given one on that ROI and background.
+// did not). More starts: in 6-DoF those of the pose's half-turns about its box centre that d finds
+// nearly as good (`half_turn_ratio`; a box or a block turned end over end is nearly the same
+// shape); in 3-DoF the pose turned about the vertical through its surface centroid in steps of
+// 360° / `yaw_turns` (a mug's yaw hangs on its thin handle: the yaws that hide it are a deep local
+// optimum, and the true yaw's basin is a few degrees wide, so a turn starts there only on a fine
+// grid, and only the search shows it: its d before the search is no better than the others').
+// With more starts than `finalists`, each gets `screen_rounds` rounds and the finalists with the
+// lowest d go on. The lowest d wins; the returned pose is never worse than the given one on that
+// ROI and background.
 //
 // Deterministic: no random draws, each try is scored on its own, ties go to the first try; the
 // result does not depend on the number of threads. Cancellation and the time budget are checked
@@ -50,9 +55,15 @@ struct RefinementSettings {
   double max_step = 4;      // the steps stay within this many times the first ones
   double min_step = 1.0 / 32;  // a search ends when a round fails with steps below this many times the first
   double half_turn_ratio = 1.3;  // 6-DoF: half-turns with d <= this * the pose's d are searched too (0 = none)
+  int yaw_turns = 36;       // 3-DoF: the pose turned by k * 360° / this about its body starts too (< 2: none)
+  int finalists = 4;        // with more starts than this, all get screen_rounds rounds and only
+  int screen_rounds = 8;    // the finalists with the lowest d go on
   double margin = 0.3;      // the ROI: the detection box grown by this on each side
   int side = 128;           // ... sampled at max(this, FilterSettings::roi_side) px on its long side
 };
+
+// The most rounds one object's refinement can take in one sweep (for progress reporting).
+int refinement_round_bound(const RefinementSettings& settings, bool three_dof);
 
 // Refines objects[k], the estimate of candidates[hypothesis[k]], in place. `filter` supplies the
 // likelihood, the table, the mode (3-DoF / free height), the fine LOD and the rendering path.
