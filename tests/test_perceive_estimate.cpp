@@ -181,6 +181,7 @@ TEST(PerceiveEstimate, TurnCheckNeverLeavesAPoseTheWiderRoiLikesLess) {
     o.particles = 300;
     o.iterations = 300;
     o.turn_check = check;
+    o.refine_sweeps = 0;  // the turn check's own choice (the scene refinement would polish both)
     o.camera_from_table = cft;  // the plane the wider ROI's d is taken against here
     const EstimateResult r = estimate_scene(f.depth, cam, tableware(), body, 1, o);
     ASSERT_EQ(r.scene.objects.size(), 1u);
