@@ -33,7 +33,7 @@ int refine_scene(const DepthImage& depth, const Camera& camera, const Catalog& c
   if (rs.sweeps <= 0 || rs.rounds <= 0) return 0;
   std::vector<RenderItem> others;
   others.reserve(objects.size());
-  std::vector<PoseParticle> tries, starts;
+  std::vector<PoseParticle> tries;
   std::vector<double> try_costs;
   struct Search {
     PoseParticle pose;
@@ -65,8 +65,7 @@ int refine_scene(const DepthImage& depth, const Camera& camera, const Catalog& c
           scorer.make_level(grow_box(box, rs.margin, depth.width, depth.height), box, std::max(rs.side, s.roi_side), mesh);
       const PoseMoves moves = pose_moves_for(s, model.bbox.center());
       const double diameter = model.diameter > 0 ? model.diameter : model.bbox.sizes().norm();
-      const int n_steps = moves.step_count();
-      const size_t n_tries = size_t(2 * n_steps);
+      const size_t n_tries = size_t(2 * moves.step_count());
       tries.resize(n_tries);
       try_costs.resize(n_tries);
 
@@ -74,12 +73,13 @@ int refine_scene(const DepthImage& depth, const Camera& camera, const Catalog& c
       // z) that d finds nearly as good; each gets the search, the lowest d wins.
       const PoseParticle given = to_particle(objects[k].camera_from_object);
       const double given_cost = scorer.cost(level, given, scratch[0]);
-      starts.assign(1, given);
+      const double step_t0 = rs.step_t * diameter;
+      searches.assign(1, {given, given_cost, step_t0, rs.step_r, 0, false});
       if (!s.three_dof && rs.half_turn_ratio > 0) {
         for (int axis = 0; axis < 3; ++axis) {
           const PoseParticle f = moves.half_turn(given, axis);
           const double fc = scorer.cost(level, f, scratch[0]);
-          if (fc <= rs.half_turn_ratio * given_cost) starts.push_back(f);
+          if (fc <= rs.half_turn_ratio * given_cost) searches.push_back({f, fc, step_t0, rs.step_r, 0, false});
         }
       }
       if (s.three_dof && rs.yaw_turns > 1) {
@@ -87,18 +87,17 @@ int refine_scene(const DepthImage& depth, const Camera& camera, const Catalog& c
         // its box centre, the body itself would move by a centimetre or two.
         PoseMoves about_body = moves;
         about_body.pivot = mesh.surface_centroid();
-        for (int t = 1; t < rs.yaw_turns; ++t) starts.push_back(about_body.step(given, 2, 2 * kPi * t / rs.yaw_turns));
+        const size_t first = searches.size();
+        for (int t = 1; t < rs.yaw_turns; ++t)
+          searches.push_back({about_body.step(given, 2, 2 * kPi * t / rs.yaw_turns), 0, step_t0, rs.step_r, 0, false});
+        pool.parallel_for(searches.size() - first, 1, [&](size_t b, size_t e, int slot) {
+          for (size_t i = first + b; i < first + e; ++i) searches[i].cost = scorer.cost(level, searches[i].pose, scratch[size_t(slot)]);
+        });
       }
 
       // Compass search from each start: a step forwards and backwards along each coordinate per
       // round. With more starts than `finalists`, all get screen_rounds rounds first and only the
       // finalists with the lowest d go on (the others' steps would be spent in worse optima).
-      searches.clear();
-      for (const PoseParticle& p : starts) searches.push_back({p, INFINITY, rs.step_t * diameter, rs.step_r, 0, false});
-      searches[0].cost = given_cost;
-      pool.parallel_for(searches.size() - 1, 1, [&](size_t b, size_t e, int slot) {
-        for (size_t i = b + 1; i < e + 1; ++i) searches[i].cost = scorer.cost(level, searches[i].pose, scratch[size_t(slot)]);
-      });
       auto run = [&](Search& sr, int until_round) {
         for (; sr.rounds < until_round && !sr.converged; ++sr.rounds) {
           if (hook) hook();
@@ -113,9 +112,9 @@ int refine_scene(const DepthImage& depth, const Camera& camera, const Catalog& c
           const bool moved = try_costs[jb] < sr.cost;
           if (moved) sr.pose = tries[jb], sr.cost = try_costs[jb];
           const double f = moved ? rs.expand : rs.contract;
-          sr.step_t = std::min(sr.step_t * f, rs.max_step * rs.step_t * diameter);  // far moves, but not across the scene
+          sr.step_t = std::min(sr.step_t * f, rs.max_step * step_t0);  // far moves, but not across the scene
           sr.step_r = std::min(sr.step_r * f, rs.max_step * rs.step_r);
-          sr.converged = !moved && sr.step_t < rs.min_step * rs.step_t * diameter;
+          sr.converged = !moved && sr.step_t < rs.min_step * step_t0;
         }
       };
       const size_t finalists = size_t(std::max(1, rs.finalists));
