@@ -106,10 +106,11 @@ void clutter_check(PoseMode mode) {
     good += e.translation < 0.02 && e.rotation < 20 * kDeg;
   }
   std::printf("%d of 4 within 2 cm / 20 deg, %.2f s\n", good, secs);
-  // 3-DoF: 4 of 4 in Release. 6-DoF is the open gap of issue 5: 3 of 4 in a Release build, 2 of 4
-  // in the sanitizer build (different optimisation, different particle trajectories); the box and
-  // the mug's handle yaw are the misses. Assert what holds in both until 6-DoF is made robust.
-  EXPECT_GE(good, mode == PoseMode::ThreeDof ? 3 : 2);
+  // 3-DoF: 4 of 4 in Release. 6-DoF: 4 of 4 in Release since the scene refinement's 6-DoF yaw
+  // turns (session 11; before them the mug was 94-127 degrees off, its handle hidden behind its
+  // body); the sanitizer build's different optimisation gives different particle trajectories, so
+  // the assertion leaves one miss to either mode.
+  EXPECT_GE(good, 3);
 }
 
 // 3-DoF: upright on the table, yaw free (the household setting).
@@ -216,13 +217,14 @@ TEST(PerceiveEstimate, TableSupportAndBoxSpanKeepWideDishesInPlace) {
   // Upside down and sunk into the table by its height, a dish shows its flat base where the
   // upright one shows its floor, and the table hides the rest: table support makes such a pose
   // pay (the bowl). A plate barely stands out of the table (2 cm at its rim), so a pose that draws
-  // nothing in its box costs less than a near miss: the box span makes that pay (the plate, which
-  // without it escapes its box once it may no longer sink; the span is an option, off by default).
+  // nothing in its box costs less than a near miss, and the filter's cloud escapes its box once it
+  // may no longer sink: the scene refinement's resting starts lay it back flat at its box's centre
+  // (scene_refinement.hpp), and the box span (an option, off by default) makes escaping pay.
   // Asserted: upright, on the table, within 1 cm / 10 degrees (about the symmetry axis).
   const Camera cam = test_camera();
   const Pose cft = camera_from_table_looking_down(0.9, 50);
   const double span = 0.8;  // the box span is off by default (EstimateOptions::min_box_span)
-  for (const DishCase& c : {DishCase{3, false, 0.0, false}, DishCase{3, true, 0.0, true}, DishCase{2, true, 0.0, false},
+  for (const DishCase& c : {DishCase{3, false, 0.0, false}, DishCase{3, true, 0.0, true}, DishCase{2, true, 0.0, true},
                             DishCase{2, true, span, true}}) {
     const ObjectModel& model = *tableware().find(c.id);
     const SyntheticFrame f = render_synthetic_frame(tableware(), {on_table(c.id, 0.0, 0.0, 0)}, cam, cft, 0.0015, 0.0, 21);

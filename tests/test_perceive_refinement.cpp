@@ -125,6 +125,75 @@ TEST(SceneRefinement, OffMeansThePosesOfTheSequence) {
   for (size_t k = 0; k < given.size(); ++k) EXPECT_TRUE(objects[k].camera_from_object.matrix() == given[k].camera_from_object.matrix());
 }
 
+// The tray (1) alone, its estimate tilted 35 degrees and 9 cm off: seen from above it is 5 mm of
+// floor and thin walls over the table, so no local search from there lines its walls up. The
+// resting starts (the tray on each face of its box, at the detection box's centre, in yaw steps)
+// put it flat, and one of them is within the compass search's reach.
+TEST(SceneRefinement, RestingStartsLayAFlatTrayBackOnTheTable) {
+  const Camera cam = test::vga_camera();
+  const Pose cft = camera_from_table_looking_down(0.9, 55);
+  const SyntheticFrame f = render_synthetic_frame(tableware(), {on_table(1, 0.02, -0.03, 20)}, cam, cft, 0.001, 0.0, 21);
+  ASSERT_EQ(f.detections.size(), 1u);
+  const ObjectModel& tray = *tableware().find(1);
+  const Pose& truth = f.truth.objects[0].camera_from_object;
+  const Pose off = Eigen::Translation3d(cft.linear() * Eigen::Vector3d(0.09, 0.02, 0.01)) * Eigen::Translation3d(truth.translation()) *
+                   Pose(Eigen::AngleAxisd(35 * kDeg, cft.linear().col(0))) * Eigen::Translation3d(-truth.translation()) * truth;
+  FilterSettings fs;
+  fs.camera_from_table = cft;
+  fs.table_background = true;
+  PoseError error[2];
+  for (const int kept : {0, 4}) {
+    std::vector<SceneObject> objects = f.truth.objects;
+    objects[0].camera_from_object = off;
+    RefinementSettings rs;
+    rs.resting_kept = kept;
+    ThreadPool pool(2);
+    std::vector<FilterScratch> scratch(size_t(pool.size()));
+    refine_scene(f.depth, cam, tableware(), candidates_of(f), {0}, objects, fs, rs, pool, scratch, nullptr);
+    error[kept ? 1 : 0] = pose_error(tray, objects[0].camera_from_object, truth);
+    std::printf("resting starts kept %d: tray %.1f mm / %.1f deg\n", kept, error[kept ? 1 : 0].translation * 1000,
+                error[kept ? 1 : 0].rotation / kDeg);
+  }
+  const PoseError before = pose_error(tray, off, truth);
+  std::printf("before: %.1f mm / %.1f deg\n", before.translation * 1000, before.rotation / kDeg);
+  EXPECT_LT(error[1].translation, 0.005);
+  EXPECT_LT(error[1].rotation, 2 * kDeg);
+}
+
+// The mug (4) alone in 6-DoF, its estimate upright but turned 130 degrees about its body, the
+// handle hidden behind it: the 6-DoF yaw turns about the table normal start one search in the true
+// yaw's narrow basin (the resting starts, which could land there too, are off in both arms).
+TEST(SceneRefinement, SixDofYawTurnsFindTheMugsHandle) {
+  const Camera cam = test::vga_camera();
+  const Pose cft = camera_from_table_looking_down(0.8, 50);
+  const SyntheticFrame f = render_synthetic_frame(tableware(), {on_table(4, 0.0, 0.0, 37)}, cam, cft, 0.001, 0.0, 21);
+  ASSERT_EQ(f.detections.size(), 1u);
+  const ObjectModel& mug = *tableware().find(4);
+  const Pose& truth = f.truth.objects[0].camera_from_object;
+  const Eigen::Vector3d body = truth * mug.mesh.surface_centroid();
+  const Pose turned = Eigen::Translation3d(body) * Pose(Eigen::AngleAxisd(130 * kDeg, cft.linear().col(2))) *
+                      Eigen::Translation3d(-body) * truth;
+  FilterSettings fs;
+  fs.camera_from_table = cft;
+  fs.table_background = true;
+  PoseError error[2];
+  for (const double ratio : {0.0, RefinementSettings().six_dof_yaw_ratio}) {
+    std::vector<SceneObject> objects = f.truth.objects;
+    objects[0].camera_from_object = turned;
+    RefinementSettings rs;
+    rs.six_dof_yaw_ratio = ratio;
+    rs.resting_kept = 0;
+    ThreadPool pool(2);
+    std::vector<FilterScratch> scratch(size_t(pool.size()));
+    refine_scene(f.depth, cam, tableware(), candidates_of(f), {0}, objects, fs, rs, pool, scratch, nullptr);
+    PoseError& e = error[ratio > 0 ? 1 : 0];
+    e = pose_error(mug, objects[0].camera_from_object, truth);
+    std::printf("6-DoF yaw turns %s: mug %.1f mm / %.1f deg\n", ratio > 0 ? "on " : "off", e.translation * 1000, e.rotation / kDeg);
+  }
+  EXPECT_LT(error[1].translation, 0.005);
+  EXPECT_LT(error[1].rotation, 5 * kDeg);
+}
+
 // The whole estimator on the occluded box, 6-DoF: the refinement, with the cup known, must bring
 // the box back to its pose and lower the scene's d.
 TEST(SceneRefinement, EstimateRecoversTheBoxEstimatedBeforeItsOccluder) {

@@ -15,10 +15,43 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// The object resting on the table on each face of its box (object axis +-x, +-y, +-z down), turned
+// about the table normal in `yaw_steps` steps, its box centre on the ray through the detection
+// box's centre at the height where its lowest point touches the table. Empty without a table.
+void resting_poses(const Camera& camera, const Pose& camera_from_table, const Eigen::AlignedBox3d& bbox, const Box& box,
+                   int yaw_steps, std::vector<PoseParticle>& out) {
+  out.clear();
+  const Eigen::Vector3d n = camera_from_table.linear().col(2);  // table normal, camera frame
+  const Eigen::Vector3d ray((box.x + 0.5 * box.w - camera.cx) / camera.fx, (box.y + 0.5 * box.h - camera.cy) / camera.fy, 1.0);
+  if (std::abs(n.dot(ray)) < 1e-6) return;
+  const Eigen::Quaterniond table_q(camera_from_table.linear());
+  const Eigen::Vector3d centre = bbox.center(), half = 0.5 * bbox.sizes();
+  for (int face = 0; face < 6; ++face) {
+    const int axis = face / 2;
+    const Eigen::Vector3d down = (face % 2 ? -1.0 : 1.0) * Eigen::Vector3d::Unit(axis);  // object frame
+    // Table frame: that face's direction points down; its box centre then sits half the box's size
+    // along that axis above the table.
+    const Eigen::Quaterniond face_q = Eigen::Quaterniond::FromTwoVectors(down, -Eigen::Vector3d::UnitZ());
+    const double lambda = (n.dot(camera_from_table.translation()) + half[axis]) / n.dot(ray);
+    if (!(lambda > 0)) continue;
+    const Eigen::Vector3d at = lambda * ray;
+    for (int k = 0; k < yaw_steps; ++k) {
+      PoseParticle p;
+      p.q = (table_q * Eigen::Quaterniond(Eigen::AngleAxisd(2 * kPi * k / yaw_steps, Eigen::Vector3d::UnitZ())) * face_q).normalized();
+      p.t = at - p.q * centre;
+      out.push_back(p);
+    }
+  }
+}
+
 }  // namespace
 
 int refinement_round_bound(const RefinementSettings& rs, bool three_dof) {
-  const int starts = three_dof ? std::max(1, rs.yaw_turns) : (rs.half_turn_ratio > 0 ? 4 : 1);
+  // 6-DoF: the pose, its half-turns, the yaw turns, the kept resting poses (at most).
+  const int turns = std::max(0, rs.yaw_turns - 1);
+  const int starts = three_dof ? 1 + turns
+                               : 1 + (rs.half_turn_ratio > 0 ? 3 : 0) + (rs.six_dof_yaw_ratio > 0 ? turns : 0) +
+                                     (rs.resting_yaw_steps > 0 ? std::max(0, rs.resting_kept) : 0);
   const int finalists = std::max(1, rs.finalists);
   return starts > finalists ? starts * rs.screen_rounds + finalists * std::max(0, rs.rounds - rs.screen_rounds)
                             : starts * rs.rounds;
@@ -35,6 +68,9 @@ int refine_scene(const DepthImage& depth, const Camera& camera, const Catalog& c
   others.reserve(objects.size());
   std::vector<PoseParticle> tries;
   std::vector<double> try_costs;
+  std::vector<PoseParticle> resting;
+  std::vector<double> resting_costs;
+  std::vector<size_t> order;
   struct Search {
     PoseParticle pose;
     double cost;
@@ -82,10 +118,32 @@ int refine_scene(const DepthImage& depth, const Camera& camera, const Catalog& c
           if (fc <= rs.half_turn_ratio * given_cost) searches.push_back({f, fc, step_t0, rs.step_r, 0, false});
         }
       }
-      if (s.three_dof && rs.yaw_turns > 1) {
+      if (!s.three_dof && s.table_background && rs.resting_yaw_steps > 0 && rs.resting_kept > 0) {
+        // Resting on the table, each face down: only the resting_kept with the lowest d start a
+        // search (a tray whose filter never drew it flat: its walls line up only there).
+        resting_poses(camera, s.camera_from_table, model.bbox, box, rs.resting_yaw_steps, resting);
+        resting_costs.resize(resting.size());
+        pool.parallel_for(resting.size(), 1, [&](size_t b, size_t e, int slot) {
+          for (size_t i = b; i < e; ++i) resting_costs[i] = scorer.cost(level, resting[i], scratch[size_t(slot)]);
+        });
+        order.resize(resting.size());
+        for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+        const size_t kept = std::min(order.size(), size_t(rs.resting_kept));
+        std::partial_sort(order.begin(), order.begin() + std::ptrdiff_t(kept), order.end(), [&](size_t a, size_t b) {
+          return resting_costs[a] < resting_costs[b] || (resting_costs[a] == resting_costs[b] && a < b);
+        });
+        for (size_t i = 0; i < kept; ++i)
+          searches.push_back({resting[order[i]], resting_costs[order[i]], step_t0, rs.step_r, 0, false});
+      }
+      const bool six_dof_turns = !s.three_dof && s.table_background && rs.six_dof_yaw_ratio > 0 && model.symmetry != Symmetry::Continuous;
+      if ((s.three_dof || six_dof_turns) && rs.yaw_turns > 1) {
         // About the vertical through the surface centroid, near a mug's body axis: turned about
-        // its box centre, the body itself would move by a centimetre or two.
+        // its box centre, the body itself would move by a centimetre or two. 6-DoF: the table
+        // normal, and only the turns d finds nearly as good (a mug's all are; a box's side-on
+        // turns are not), none for a body of revolution.
         PoseMoves about_body = moves;
+        about_body.three_dof = true;
+        about_body.free_height = false;
         about_body.pivot = mesh.surface_centroid();
         const size_t first = searches.size();
         for (int t = 1; t < rs.yaw_turns; ++t)
@@ -93,6 +151,10 @@ int refine_scene(const DepthImage& depth, const Camera& camera, const Catalog& c
         pool.parallel_for(searches.size() - first, 1, [&](size_t b, size_t e, int slot) {
           for (size_t i = first + b; i < first + e; ++i) searches[i].cost = scorer.cost(level, searches[i].pose, scratch[size_t(slot)]);
         });
+        if (!s.three_dof)
+          searches.erase(std::remove_if(searches.begin() + std::ptrdiff_t(first), searches.end(),
+                                        [&](const Search& sr) { return sr.cost > rs.six_dof_yaw_ratio * given_cost; }),
+                         searches.end());
       }
 
       // Compass search from each start: a step forwards and backwards along each coordinate per

@@ -21,7 +21,18 @@
 // shape); in 3-DoF the pose turned about the vertical through its surface centroid in steps of
 // 360° / `yaw_turns` (a mug's yaw hangs on its thin handle: the yaws that hide it are a deep local
 // optimum, and the true yaw's basin is a few degrees wide, so a turn starts there only on a fine
-// grid, and only the search shows it: its d before the search is no better than the others').
+// grid, and only the search shows it: its d before the search is no better than the others');
+// in 6-DoF with the table known, the same turns about the table normal for an object without a
+// continuous symmetry, those whose d is within `six_dof_yaw_ratio` of the pose's (a mug's every
+// turn: its body looks the same; the true yaw's start, its handle not quite in place, had 1.6-2
+// times the d of the pose in the 6-DoF clutter test; a box turned side-on costs more), and the
+// object resting on the table on each face of its box,
+// its box centre on the ray through the detection box's centre, turned about the table normal in
+// steps of 360° / `resting_yaw_steps`, of which the `resting_kept` with the lowest d start (a tray
+// is 5 mm of floor and thin walls over the table: the filter's cloud, drawn over SO(3), rarely
+// holds a pose flat enough to line its walls up, and a pose that leaves its box draws nothing and
+// costs less than a near miss; laid flat at the box's centre its walls line up at the right yaw,
+// and d shows it before any search).
 // With more starts than `finalists`, each gets `screen_rounds` rounds and the finalists with the
 // lowest d go on. The lowest d wins; the returned pose is never worse than the given one on that
 // ROI and background.
@@ -56,6 +67,9 @@ struct RefinementSettings {
   double min_step = 1.0 / 32;  // a search ends when a round fails with steps below this many times the first
   double half_turn_ratio = 1.3;  // 6-DoF: half-turns with d <= this * the pose's d are searched too (0 = none)
   int yaw_turns = 36;       // 3-DoF: the pose turned by k * 360° / this about its body starts too (< 2: none)
+  double six_dof_yaw_ratio = 2.0;  // 6-DoF with the table: those turns with d <= this * the pose's d (0: none)
+  int resting_yaw_steps = 24;  // 6-DoF with the table: resting on each box face, turned in 360° / this steps ...
+  int resting_kept = 4;        // ... the poses with the lowest d start too (0: none)
   int finalists = 4;        // with more starts than this, all get screen_rounds rounds and only
   int screen_rounds = 8;    // the finalists with the lowest d go on
   double margin = 0.3;      // the ROI: the detection box grown by this on each side
