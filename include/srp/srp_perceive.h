@@ -77,8 +77,10 @@ typedef struct srp_estimate_options {
   int32_t table_support;
   double min_box_span;
   /* Scene refinement (appended field): after each hypothesis's objects are estimated in sequence,
-   * every object is re-fitted by a local search on d with all the others in the background; this
-   * many sweeps over the objects, 0..100, default 1 (0 = off). */
+   * every object is re-fitted by a local search on d with all the others in the background (from
+   * its pose, its turns about the table normal and, with the table known in 6-DoF, resting poses
+   * on the table at its detection box); this many sweeps over the objects, 0..100, default 1
+   * (0 = off). */
   int32_t refine_sweeps;
 } srp_estimate_options;
 

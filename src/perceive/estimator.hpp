@@ -73,7 +73,8 @@ struct EstimateOptions {
   // min_box_span (0 = off, the default): a pose whose silhouette reaches less than this fraction of
   // its detection box's rows or columns pays up to tau. At 0.8 clutter-6dof reaches 0.792 / 0.806,
   // but ycbv-dev drops to 74.2 / 71.5 / 76.5 % (mugs and bananas), so it is not the default
-  // (README "DIGEST configurations").
+  // (README "DIGEST configurations"); since session 11 the scene refinement's resting starts find
+  // the trays and plates without it (clutter-6dof 0.986 / 1.000).
   bool table_support = true;
   double min_box_span = 0.0;
   // Scene refinement (scene_refinement.hpp): after each hypothesis's sequence, every object
