@@ -35,11 +35,24 @@ struct OccludedBox {
 // The candidates of a frame's detections and the hypothesis that estimates them in order.
 std::vector<Candidate> candidates_of(const SyntheticFrame& f) { return make_candidates(f.detections); }
 
-FilterSettings filter_settings_for(const OccludedBox& s) {
+FilterSettings filter_settings_for(const Pose& camera_from_table) {
   FilterSettings fs;
-  fs.camera_from_table = s.camera_from_table;
+  fs.camera_from_table = camera_from_table;
   fs.table_background = true;
   return fs;
+}
+FilterSettings filter_settings_for(const OccludedBox& s) { return filter_settings_for(s.camera_from_table); }
+
+// The lone object of frame f refined from `start` with settings rs; its error against the truth.
+PoseError refine_alone(const SyntheticFrame& f, const Camera& cam, const Pose& camera_from_table, const Pose& start,
+                       const RefinementSettings& rs) {
+  std::vector<SceneObject> objects = f.truth.objects;
+  objects[0].camera_from_object = start;
+  ThreadPool pool(2);
+  std::vector<FilterScratch> scratch(size_t(pool.size()));
+  refine_scene(f.depth, cam, tableware(), candidates_of(f), {0}, objects, filter_settings_for(camera_from_table), rs, pool, scratch,
+               nullptr);
+  return pose_error(*tableware().find(objects[0].object_id), objects[0].camera_from_object, f.truth.objects[0].camera_from_object);
 }
 
 // The compass steps: 3-DoF ones keep the object upright at its height, turns keep the pivot put.
@@ -138,21 +151,13 @@ TEST(SceneRefinement, RestingStartsLayAFlatTrayBackOnTheTable) {
   const Pose& truth = f.truth.objects[0].camera_from_object;
   const Pose off = Eigen::Translation3d(cft.linear() * Eigen::Vector3d(0.09, 0.02, 0.01)) * Eigen::Translation3d(truth.translation()) *
                    Pose(Eigen::AngleAxisd(35 * kDeg, cft.linear().col(0))) * Eigen::Translation3d(-truth.translation()) * truth;
-  FilterSettings fs;
-  fs.camera_from_table = cft;
-  fs.table_background = true;
   PoseError error[2];
   for (const int kept : {0, 4}) {
-    std::vector<SceneObject> objects = f.truth.objects;
-    objects[0].camera_from_object = off;
     RefinementSettings rs;
     rs.resting_kept = kept;
-    ThreadPool pool(2);
-    std::vector<FilterScratch> scratch(size_t(pool.size()));
-    refine_scene(f.depth, cam, tableware(), candidates_of(f), {0}, objects, fs, rs, pool, scratch, nullptr);
-    error[kept ? 1 : 0] = pose_error(tray, objects[0].camera_from_object, truth);
-    std::printf("resting starts kept %d: tray %.1f mm / %.1f deg\n", kept, error[kept ? 1 : 0].translation * 1000,
-                error[kept ? 1 : 0].rotation / kDeg);
+    PoseError& e = error[kept ? 1 : 0];
+    e = refine_alone(f, cam, cft, off, rs);
+    std::printf("resting starts kept %d: tray %.1f mm / %.1f deg\n", kept, e.translation * 1000, e.rotation / kDeg);
   }
   const PoseError before = pose_error(tray, off, truth);
   std::printf("before: %.1f mm / %.1f deg\n", before.translation * 1000, before.rotation / kDeg);
@@ -173,21 +178,13 @@ TEST(SceneRefinement, SixDofYawTurnsFindTheMugsHandle) {
   const Eigen::Vector3d body = truth * mug.mesh.surface_centroid();
   const Pose turned = Eigen::Translation3d(body) * Pose(Eigen::AngleAxisd(130 * kDeg, cft.linear().col(2))) *
                       Eigen::Translation3d(-body) * truth;
-  FilterSettings fs;
-  fs.camera_from_table = cft;
-  fs.table_background = true;
   PoseError error[2];
   for (const double ratio : {0.0, RefinementSettings().six_dof_yaw_ratio}) {
-    std::vector<SceneObject> objects = f.truth.objects;
-    objects[0].camera_from_object = turned;
     RefinementSettings rs;
     rs.six_dof_yaw_ratio = ratio;
     rs.resting_kept = 0;
-    ThreadPool pool(2);
-    std::vector<FilterScratch> scratch(size_t(pool.size()));
-    refine_scene(f.depth, cam, tableware(), candidates_of(f), {0}, objects, fs, rs, pool, scratch, nullptr);
     PoseError& e = error[ratio > 0 ? 1 : 0];
-    e = pose_error(mug, objects[0].camera_from_object, truth);
+    e = refine_alone(f, cam, cft, turned, rs);
     std::printf("6-DoF yaw turns %s: mug %.1f mm / %.1f deg\n", ratio > 0 ? "on " : "off", e.translation * 1000, e.rotation / kDeg);
   }
   EXPECT_LT(error[1].translation, 0.005);

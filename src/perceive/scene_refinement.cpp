@@ -17,7 +17,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 // The object resting on the table on each face of its box (object axis +-x, +-y, +-z down), turned
 // about the table normal in `yaw_steps` steps, its box centre on the ray through the detection
-// box's centre at the height where its lowest point touches the table. Empty without a table.
+// box's centre at the height where its lowest point touches the table. Empty when that ray runs
+// along the table; a face whose centre would lie behind the camera is left out.
 void resting_poses(const Camera& camera, const Pose& camera_from_table, const Eigen::AlignedBox3d& bbox, const Box& box,
                    int yaw_steps, std::vector<PoseParticle>& out) {
   out.clear();

@@ -26,9 +26,9 @@
 // continuous symmetry, those whose d is within `six_dof_yaw_ratio` of the pose's (a mug's every
 // turn: its body looks the same; the true yaw's start, its handle not quite in place, had 1.6-2
 // times the d of the pose in the 6-DoF clutter test; a box turned side-on costs more), and the
-// object resting on the table on each face of its box,
-// its box centre on the ray through the detection box's centre, turned about the table normal in
-// steps of 360° / `resting_yaw_steps`, of which the `resting_kept` with the lowest d start (a tray
+// object resting on the table on each face of its box, its box centre on the ray through the
+// detection box's centre, turned about the table normal in steps of 360° / `resting_yaw_steps`,
+// of which the `resting_kept` with the lowest d start (a tray
 // is 5 mm of floor and thin walls over the table: the filter's cloud, drawn over SO(3), rarely
 // holds a pose flat enough to line its walls up, and a pose that leaves its box draws nothing and
 // costs less than a near miss; laid flat at the box's centre its walls line up at the right yaw,
