@@ -80,9 +80,9 @@ int main(int argc, char** argv) {
                                                   [&](const Eigen::Vector2d& xy, double) { return reach.reachable(xy); });
       start.insert(start.end(), scattered.begin(), scattered.end());
       const Scene init = to_scene(start, camera_from_table), goal = to_scene(goal_scene.objects, camera_from_table);
-      const motion::TaskPlanner planner = [&](const Scene& from, const std::vector<std::string>& forbidden) {
+      const motion::TaskPlanner planner = [&](const Scene& from, const motion::PlanConstraints& constraints) {
         scene::RearrangeOptions o;
-        o.search.forbidden_first = forbidden;
+        motion::apply_constraints(constraints, o.search);
         return scene::plan_rearrangement(catalog, from, &goal, nullptr, o);
       };
       motion::ManipulationOptions mo;

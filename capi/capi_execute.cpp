@@ -208,8 +208,8 @@ SRP_API srp_status srp_execute(const srp_catalog* catalog, const srp_robot* robo
     const srp_controller c = srp::capi::controller_from_c(controller);
     const auto& in = *plan->inputs;
     const srp::execute::ExecuteOptions eo = srp::capi::execute_options_from_c(options, in.motion);
-    const srp::motion::TaskPlanner task_planner = [&](const srp::Scene& from, const std::vector<std::string>& forbidden) {
-      return srp::capi::task_plan(catalog->catalog, from, in.goal, in.domain, in.options, in.goal_near_pairs, forbidden);
+    const srp::motion::TaskPlanner task_planner = [&](const srp::Scene& from, const srp::motion::PlanConstraints& constraints) {
+      return srp::capi::task_plan(catalog->catalog, from, in.goal, in.domain, in.options, in.goal_near_pairs, constraints);
     };
     srp::capi::CallbackController adapter(c, robot->model.dof());
     auto handle = std::make_unique<srp_execution_report>();

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "motion/manipulation.hpp"
+#include "motion/task_and_motion.hpp"
 #include "scene/rearrange.hpp"
 
 #include <srp/srp.h>
@@ -13,9 +14,9 @@ void motion_options_init(srp_plan_options& options);
 motion::ManipulationOptions motion_options_from_c(const srp_plan_options& options);
 
 // srp_plan's task pipeline from a scene (defined in capi_plan.cpp): declared near pairs apply to
-// the goal only; `forbidden_first` ground actions may not start the plan (replanning).
+// the goal only; `constraints` come from task-and-motion replanning (motion/task_and_motion.hpp).
 scene::RearrangePlan task_plan(const Catalog& catalog, const Scene& initial, const Scene& goal, const task::Domain& d,
                                const scene::RearrangeOptions& o, const std::vector<std::pair<int, int>>& goal_near_pairs,
-                               const std::vector<std::string>& forbidden_first);
+                               const motion::PlanConstraints& constraints);
 
 }  // namespace srp::capi

@@ -146,7 +146,7 @@ void fill_steps(srp_task_plan& h, const Scene& initial, const task::Domain& doma
 // the goal graph they win over a geometric near parent, one parent per child).
 scene::RearrangePlan task_plan(const Catalog& catalog, const Scene& initial, const Scene& goal, const task::Domain& d,
                                const scene::RearrangeOptions& o, const std::vector<std::pair<int, int>>& goal_near_pairs,
-                               const std::vector<std::string>& forbidden_first) {
+                               const motion::PlanConstraints& constraints) {
   scene::RearrangePlan plan;
   plan.init_graph = scene::build_scene_graph(catalog, initial, o.graph);
   scene::SceneGraphOptions goal_graph_options = o.graph;
@@ -170,7 +170,7 @@ scene::RearrangePlan task_plan(const Catalog& catalog, const Scene& initial, con
                ") is not a near pair of the goal scene (both objects must be in it, neither on or in the other)");
   }
   task::SearchOptions search = o.search;
-  search.forbidden_first = forbidden_first;
+  motion::apply_constraints(constraints, search);
   scene::solve_problem(d, plan, search);
   return plan;
 }
@@ -239,8 +239,8 @@ SRP_API srp_status srp_plan(const srp_catalog* catalog, const srp_scene* initial
     const srp::scene::RearrangeOptions o = srp::capi::plan_options_from_c(options, goal_near_pairs);
     const srp::task::Domain& d = domain ? domain->domain : srp::task::default_domain();
     auto handle = std::make_unique<srp_task_plan>();
-    const auto task_plan = [&](const srp::Scene& from, const std::vector<std::string>& forbidden_first) {
-      return srp::capi::task_plan(catalog->catalog, from, goal->scene, d, o, goal_near_pairs, forbidden_first);
+    const auto task_plan = [&](const srp::Scene& from, const srp::motion::PlanConstraints& constraints) {
+      return srp::capi::task_plan(catalog->catalog, from, goal->scene, d, o, goal_near_pairs, constraints);
     };
     const srp_plan_options* robot_options = options;
     if (robot_options && robot_options->struct_size >= sizeof(srp_plan_options) && robot_options->robot) {

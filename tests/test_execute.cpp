@@ -19,9 +19,9 @@ struct TrayTask {
   Catalog catalog = make_tableware();
   Scene init = read_scene_json(std::string(SRP_SOURCE_DIR) + "/data/tray_init.json").scene;
   Scene goal = read_scene_json(std::string(SRP_SOURCE_DIR) + "/data/tray_goal.json").scene;
-  motion::TaskPlanner planner = [this](const Scene& from, const std::vector<std::string>& forbidden) {
+  motion::TaskPlanner planner = [this](const Scene& from, const motion::PlanConstraints& constraints) {
     scene::RearrangeOptions o;
-    o.search.forbidden_first = forbidden;
+    motion::apply_constraints(constraints, o.search);
     return scene::plan_rearrangement(catalog, from, &goal, nullptr, o);
   };
   motion::TaskMotionPlan plan() { return motion::plan_task_and_motion(robot, catalog, init, &goal, planner, {}); }

@@ -358,9 +358,9 @@ TEST(Manipulation, PlansTheTrayTaskWithCollisionFreeTrajectoriesAndRelationsThat
   const Catalog catalog = make_tableware();
   const Scene init = read_scene_json(std::string(SRP_SOURCE_DIR) + "/data/tray_init.json").scene;
   const Scene goal = read_scene_json(std::string(SRP_SOURCE_DIR) + "/data/tray_goal.json").scene;
-  const TaskPlanner task_planner = [&](const Scene& from, const std::vector<std::string>& forbidden) {
+  const TaskPlanner task_planner = [&](const Scene& from, const motion::PlanConstraints& constraints) {
     scene::RearrangeOptions o;
-    o.search.forbidden_first = forbidden;
+    motion::apply_constraints(constraints, o.search);
     return scene::plan_rearrangement(catalog, from, &goal, nullptr, o);
   };
   ManipulationOptions options;

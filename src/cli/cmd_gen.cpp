@@ -7,10 +7,12 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 namespace srp::cli {
 
 int cmd_gen(int argc, char** argv) {
+  if (argc > 2 && std::string(argv[2]) == "tasks") return cmd_gen_tasks(argc, argv);
   Args args(argc, argv, 2);
   args.allow_only({"seed", "catalog", "scenes", "images", "det-jitter", "det-confusion", "det-false-positives"});
   if (args.positional().size() != 2)

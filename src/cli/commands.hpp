@@ -8,6 +8,8 @@ int cmd_catalog(int argc, char** argv);
 int cmd_render(int argc, char** argv);
 int cmd_demo(int argc, char** argv);
 int cmd_gen(int argc, char** argv);
+int cmd_gen_tasks(int argc, char** argv);  // srp gen tasks
+int cmd_run(int argc, char** argv);
 int cmd_eval(int argc, char** argv);
 int cmd_graph(int argc, char** argv);
 int cmd_plan(int argc, char** argv);

@@ -23,6 +23,8 @@ const char* kUsage =
     "      [--det-jitter F] [--det-confusion P] [--det-false-positives K]\n"
     "                                        write a synthetic BOP benchmark set: household-3dof,\n"
     "                                        clutter-6dof or tray (physically settled, Kinect noise)\n"
+    "  gen tasks OUT_DIR [--seed S] [--count N]\n"
+    "                                        write generated tray tasks (goal.json + start.json each)\n"
     "  estimate --catalog PATH|tableware --depth D.png --camera CAMERA.json --count N\n"
     "           (--detections DET.json | --detector linemod [--detector-cache FILE]\n"
     "            [--detector-views V] [--detector-rolls R] [--detector-distances MIN:MAX:N]\n"
@@ -55,6 +57,10 @@ const char* kUsage =
     "  tray-demo [--out DIR] [--tasks N] [--robot CONFIG.json] [--seed S]\n"
     "                                        the end-to-end demo: 5 tray goals x 2 starts perceived,\n"
     "                                        planned and executed on the simulated robot\n"
+    "  run --goal GOAL.json --start START.json [--out DIR] [--true-poses] [--robot CONFIG.json]\n"
+    "      [--catalog PATH|tableware] [--replans N]\n"
+    "                                        one custom task: set up in the simulator, perceived,\n"
+    "                                        planned, executed and judged in the true final scene\n"
     "  version                               print the library version\n";
 
 }  // namespace
@@ -85,6 +91,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(cmd, "graph")) return srp::cli::cmd_graph(argc, argv);
     if (!std::strcmp(cmd, "plan")) return srp::cli::cmd_plan(argc, argv);
     if (!std::strcmp(cmd, "tray-demo")) return srp::cli::cmd_tray_demo(argc, argv);
+    if (!std::strcmp(cmd, "run")) return srp::cli::cmd_run(argc, argv);
     if (!std::strcmp(cmd, "estimate")) return srp::cli::cmd_estimate(argc, argv);
     if (!std::strcmp(cmd, "bench")) return srp::cli::cmd_bench(argc, argv);
     if (!std::strcmp(cmd, "symmetries")) return srp::cli::cmd_symmetries(argc, argv);

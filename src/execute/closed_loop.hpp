@@ -15,14 +15,23 @@
 #include "motion/task_and_motion.hpp"
 #include "perceive/estimator.hpp"
 
+#include <functional>
+#include <optional>
+
 namespace srp::execute {
 
 struct ExecuteOptions {
   int max_replans = 3;
   bool perceive = true;                 // re-perceive after each place when the controller observes
   EstimateOptions estimate;             // particles/iterations for re-perception (see defaults below)
-  double confirm_distance = 0.03;       // metres: see perceive_expected
+  double confirm_distance = 0.03;       // metres, horizontally: see perceive_expected
+  double confirm_height = 0.025;        // metres, vertically
   motion::ManipulationOptions motion;   // for replanning
+  // When set (and perceive is on), what the world looks like after each place comes from here
+  // instead of DIGEST on the controller's observation: an external tracker, or a simulator's true
+  // scene. Called with the expected scene; returns the scene in the expected scene's frames, or
+  // nullopt when it cannot tell.
+  std::function<std::optional<Scene>(const Scene& expected)> scene_observer;
   ExecuteOptions() {
     estimate.particles = 200;
     estimate.iterations = 120;
@@ -46,14 +55,15 @@ ExecutionReport execute_plan(const motion::RobotModel& robot, const Catalog& cat
                              const ExecuteOptions& options);
 
 // DIGEST re-perception seeded with the expected scene (objects in its camera and table frame):
-// returns the observed scene in the observation's camera. The estimate is 3-DoF (upright on the
-// table plane, x, y, yaw), so it checks where objects stand on the table: an object whose estimate
-// lies within confirm_distance (metres, horizontally) of its expected position keeps the expected
-// pose (confirmed; perception noise must not flip an on/in relation); one further away takes the
-// estimate (it is not where it was expected). A change of height alone (an object fallen off a
-// stack onto the same spot) is not seen.
+// returns the observed scene in the observation's camera. The estimate is 3-DoF with a free height
+// (upright, x, y, z, yaw), detections are the expected objects' projected boxes, and an object
+// that the others hide in the expected scene (fewer than 40 visible pixels, or under 15 % of its
+// box) keeps its expected pose. An object whose estimate lies within confirm_distance
+// (horizontally) and confirm_height (vertically) of its expected position keeps the expected pose
+// (confirmed; perception noise must not flip an on/in relation); one further away takes the
+// estimate (it is not where it was expected: elsewhere on the table, or fallen off a stack).
 Scene perceive_expected(const Catalog& catalog, const Observation& observation, const Scene& expected, const EstimateOptions& options,
-                        double confirm_distance);
+                        double confirm_distance, double confirm_height = 0.025);
 
 // Every object's supporter id (0 = table) and near parents, as text, for comparing graphs:
 // "mug on plate", "mug near tray". Sorted.

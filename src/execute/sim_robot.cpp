@@ -6,9 +6,11 @@
 #include "motion/path_planner.hpp"
 #include "render/cpu_rasterizer.hpp"
 #include "sim/table_mesh.hpp"
+#include "sim/contact_check.hpp"
 #include "sim/physics.hpp"
 #include "sim/sensor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -51,6 +53,28 @@ struct SimulatedRobot::Impl {
       world.add_object(*m, table_from_object);
       truth.objects.push_back({obj.object_id, *truth.camera_from_table * table_from_object, 1.0});
     }
+  }
+
+  // Settles the given objects and every object that touches nothing below it (Bullet), the
+  // others frozen.
+  void settle(std::vector<int> moving) {
+    std::vector<const ObjectModel*> models;
+    std::vector<Pose> poses;
+    for (int i = 0; i < world.object_count(); ++i) models.push_back(&world.object_model(i)), poses.push_back(world.object_pose(i));
+    sim::ContactChecker contact;
+    const std::vector<bool> supported = contact.supported(models, poses, 0.002);
+    for (int i = 0; i < world.object_count(); ++i)
+      if (!supported[size_t(i)] && i != held && std::find(moving.begin(), moving.end(), i) == moving.end()) moving.push_back(i);
+    std::vector<sim::PhysicsBody> bodies;
+    for (int i = 0; i < world.object_count(); ++i) {
+      const bool dynamic = i != held && std::find(moving.begin(), moving.end(), i) != moving.end();
+      bodies.push_back({models[size_t(i)], poses[size_t(i)], dynamic, false});
+    }
+    sim::PhysicsOptions po;
+    po.table_half_extents = Eigen::Vector2d(options.table_size_x / 2, options.table_size_y / 2);
+    const sim::SettleResult settled = sim::settle(bodies, po);
+    for (int i : moving) world.set_object_pose(i, settled.table_from_object[size_t(i)]);
+    sync_truth();
   }
 
   void sync_truth() {
@@ -126,17 +150,14 @@ bool SimulatedRobot::set_gripper(double opening, bool close, std::string& why) {
   }
   (void)opening;
   if (w.held < 0) return true;
-  // Release: the object drops and settles on whatever is below it; the others stay frozen.
+  // Release: the object drops and settles on whatever is below it, and so does anything left
+  // without support (what stood on it, or what an earlier failure left in the air); the others
+  // stay frozen, so that a container keeps its exact shape in the simulation (a moving body is
+  // its convex hull).
   const int released = w.held;
   w.world.detach();
   w.held = -1;
-  std::vector<sim::PhysicsBody> bodies;
-  for (int i = 0; i < w.world.object_count(); ++i) bodies.push_back({&w.world.object_model(i), w.world.object_pose(i), i == released, false});
-  sim::PhysicsOptions po;
-  po.table_half_extents = Eigen::Vector2d(w.options.table_size_x / 2, w.options.table_size_y / 2);
-  const sim::SettleResult settled = sim::settle(bodies, po);
-  w.world.set_object_pose(released, settled.table_from_object[size_t(released)]);
-  w.sync_truth();
+  w.settle({released});
   return true;
 }
 

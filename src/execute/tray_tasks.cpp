@@ -3,6 +3,7 @@
 #include "motion/workspace.hpp"
 
 #include "core/error.hpp"
+#include "perceive/hidden_objects.hpp"
 #include "scene/rearrange.hpp"
 #include "sim/scatter.hpp"
 
@@ -24,12 +25,20 @@ sim::PlacedObject at(int id, double x, double y, double z, double yaw = 0) {
   return p;
 }
 
-Scene scene_of(const std::vector<sim::PlacedObject>& objects) {
-  Scene s;
-  s.camera = Camera{572.4114, 573.57043, 325.2611, 242.04899, 640, 480};
-  s.camera_from_table = Pose::Identity();  // replaced by the head camera in the simulator
-  for (const auto& o : objects) s.objects.push_back({o.object_id, o.table_from_object, 1.0});
-  return s;
+// The simulator replaces the camera by the head camera.
+Scene scene_of(const std::vector<sim::PlacedObject>& objects) { return scene_of_placed(objects, SimOptions{}.camera, Pose::Identity()); }
+
+std::vector<sim::PlacedObject> placed_of(const Scene& s, const std::string& what) {
+  if (!s.camera_from_table) fail(SRP_E_INVALID_ARG, what + ": the scene needs camera_from_table (the table frame)");
+  const Pose table_from_camera = s.camera_from_table->inverse();
+  std::vector<sim::PlacedObject> out;
+  for (const auto& o : s.objects) {
+    sim::PlacedObject p;
+    p.object_id = o.object_id;
+    p.table_from_object = table_from_camera * o.camera_from_object;
+    out.push_back(p);
+  }
+  return out;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -37,6 +46,27 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 }  // namespace
+
+Scene scene_of_placed(const std::vector<sim::PlacedObject>& objects, const Camera& camera, const Pose& camera_from_table) {
+  Scene s;
+  s.camera = camera;
+  s.camera_from_table = camera_from_table;
+  for (const auto& o : objects) s.objects.push_back({o.object_id, camera_from_table * o.table_from_object, 1.0});
+  return s;
+}
+
+TrayTask tray_task_from_scenes(const std::string& name, const Scene& goal, const Scene& start) {
+  TrayTask t;
+  t.name = name;
+  t.goal = placed_of(goal, "goal");
+  t.start = placed_of(start, "start");
+  for (const auto& g : t.goal) {
+    bool found = false;
+    for (const auto& s : t.start) found = found || s.object_id == g.object_id;
+    if (!found) fail(SRP_E_INVALID_ARG, "goal: object id " + std::to_string(g.object_id) + " is not in the start scene");
+  }
+  return t;
+}
 
 Eigen::AlignedBox2d start_region() { return Eigen::AlignedBox2d(Eigen::Vector2d(-0.5, -0.38), Eigen::Vector2d(0.5, 0.22)); }
 
@@ -127,7 +157,8 @@ Scene estimate_observation(const Catalog& catalog, const Observation& view, cons
   s.camera = view.camera;
   s.camera_from_table = view.camera_from_table;
   if (r.best_hypothesis >= 0) s.objects = r.hypotheses[size_t(r.best_hypothesis)].objects;
-  return s;
+  // The task knows its objects: one that no box shows may be hidden under another.
+  return explain_hidden_objects(catalog, s, ids);
 }
 
 TrayTaskResult run_tray_task(const motion::RobotModel& robot, const Catalog& catalog, const TrayTask& task,
@@ -137,28 +168,29 @@ TrayTaskResult run_tray_task(const motion::RobotModel& robot, const Catalog& cat
   std::vector<int> ids;
   for (const auto& o : task.goal) ids.push_back(o.object_id);
   auto t0 = std::chrono::steady_clock::now();
-  // The goal: shown to the robot, perceived.
+  // The goal: shown to the robot, perceived; then the start.
   SimulatedRobot goal_world(robot, catalog, scene_of(task.goal), SimOptions{});
-  out.goal_view = *goal_world.observe();
-  const Scene goal = estimate_observation(catalog, out.goal_view, ids, options.estimate);
-  // The start: perceived.
   SimulatedRobot world(robot, catalog, scene_of(task.start), SimOptions{});
+  out.goal_view = *goal_world.observe();
   out.start_view = *world.observe();
-  const Scene start = estimate_observation(catalog, out.start_view, ids, options.estimate);
+  const Scene goal = options.true_poses ? goal_world.scene() : estimate_observation(catalog, out.goal_view, ids, options.estimate);
+  const Scene start = options.true_poses ? world.scene() : estimate_observation(catalog, out.start_view, ids, options.estimate);
   out.perception_s = seconds_since(t0);
   out.goal_relations = relation_summary(catalog, goal);
   out.start_relations = relation_summary(catalog, start);
   try {
     t0 = std::chrono::steady_clock::now();
-    const motion::TaskPlanner planner = [&](const Scene& from, const std::vector<std::string>& forbidden) {
+    const motion::TaskPlanner planner = [&](const Scene& from, const motion::PlanConstraints& constraints) {
       scene::RearrangeOptions o;
-      o.search.forbidden_first = forbidden;
+      motion::apply_constraints(constraints, o.search);
       return scene::plan_rearrangement(catalog, from, &goal, nullptr, o);
     };
     const motion::TaskMotionPlan plan = motion::plan_task_and_motion(robot, catalog, start, &goal, planner, options.execute.motion);
     out.planning_s = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
-    const ExecutionReport r = execute_plan(robot, catalog, start, goal, planner, plan, world, options.execute);
+    ExecuteOptions eo = options.execute;
+    if (options.true_poses) eo.scene_observer = [&](const Scene&) { return std::optional<Scene>(world.scene()); };
+    const ExecutionReport r = execute_plan(robot, catalog, start, goal, planner, plan, world, eo);
     out.execution_s = seconds_since(t0);
     out.steps = int(r.steps.size());
     out.replans = plan.replans + r.replans;
@@ -166,19 +198,19 @@ TrayTaskResult run_tray_task(const motion::RobotModel& robot, const Catalog& cat
   } catch (const Error& e) {
     out.message = e.what();
   }
-  // The end: perceived from scratch and judged against the goal's relations.
+  // The end: perceived from scratch and judged against the goal's relations; and judged in the
+  // simulator's true scene.
   t0 = std::chrono::steady_clock::now();
   out.final_view = *world.observe();
-  const Scene final_scene = estimate_observation(catalog, out.final_view, ids, options.estimate);
+  const Scene final_scene =
+      options.true_poses ? world.scene() : estimate_observation(catalog, out.final_view, ids, options.estimate);
   out.perception_s += seconds_since(t0);
   out.final_relations = relation_summary(catalog, final_scene);
   for (const auto& r : out.goal_relations)
     if (std::find(out.final_relations.begin(), out.final_relations.end(), r) == out.final_relations.end()) out.missing.push_back(r);
   out.success = out.missing.empty();
-  const std::vector<std::string> truth = relation_summary(catalog, world.scene());
-  out.true_success = true;
-  for (const auto& r : relation_summary(catalog, goal_world.scene()))
-    out.true_success = out.true_success && std::find(truth.begin(), truth.end(), r) != truth.end();
+  out.verdict = judge_task(catalog, goal_world.scene(), world.scene(), options.verdict);
+  out.true_success = out.verdict.success;
   return out;
 }
 

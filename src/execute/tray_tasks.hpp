@@ -11,6 +11,7 @@
 
 #include "execute/closed_loop.hpp"
 #include "execute/sim_robot.hpp"
+#include "execute/task_verdict.hpp"
 #include "motion/robot_model.hpp"
 #include "sim/scene_gen.hpp"
 
@@ -21,6 +22,7 @@ namespace srp::execute {
 
 struct TrayTask {
   std::string name;
+  std::string goal_family, start_family;  // generated tasks (task_suite.hpp); empty for the built-in ones
   std::vector<sim::PlacedObject> goal;   // table frame
   std::vector<sim::PlacedObject> start;  // the same objects, the tray where the goal has it
 };
@@ -41,6 +43,11 @@ Eigen::AlignedBox2d start_region();
 struct TrayTaskOptions {
   EstimateOptions estimate;  // perception of goal, start and end scenes
   ExecuteOptions execute;
+  // true: plan from the simulator's true goal and start scenes and re-observe its true scene after
+  // each place (no perception anywhere); false: DIGEST perceives the goal, the start, each step and
+  // the end.
+  bool true_poses = false;
+  VerdictOptions verdict;
   TrayTaskOptions() {
     estimate.mode = PoseMode::ThreeDof;
     estimate.free_height = true;  // tableware stands upright, but on and in each other
@@ -53,7 +60,10 @@ struct TrayTaskOptions {
 struct TrayTaskResult {
   std::string name;
   bool success = false;          // every goal relation holds in the estimated final scene
-  bool true_success = false;     // ... and in the simulator's true final scene
+                                 // (true_poses: in the true final scene)
+  bool true_success = false;     // the verdict in the simulator's true final scene: the goal
+                                 // relations hold and every object rests as in the goal
+  TaskVerdict verdict;
   std::vector<std::string> goal_relations, start_relations, final_relations;  // estimated graphs
   std::vector<std::string> missing;  // goal relations missing from the estimated final graph
   int steps = 0, replans = 0;
@@ -64,11 +74,20 @@ struct TrayTaskResult {
   Observation goal_view, start_view, final_view;  // for pictures
 };
 
+// A task from two scenes of the same objects (each with camera_from_table): the poses are taken
+// in each scene's table frame. Throws SRP_E_INVALID_ARG naming the scene that lacks a table frame
+// or an object the other does not have.
+TrayTask tray_task_from_scenes(const std::string& name, const Scene& goal, const Scene& start);
+// The objects as a scene seen by `camera` from camera_from_table (for scene JSON files).
+Scene scene_of_placed(const std::vector<sim::PlacedObject>& objects, const Camera& camera, const Pose& camera_from_table);
+
 TrayTaskResult run_tray_task(const motion::RobotModel& robot, const Catalog& catalog, const TrayTask& task,
                              const TrayTaskOptions& options);
 
 // DIGEST on one observation with the given boxes as detections (one per labelled instance with
-// at least 40 visible pixels; classes from `ids`): the estimated scene in the observation's camera.
+// at least 40 visible pixels; classes from `ids`): the estimated scene in the observation's camera,
+// with the objects of `ids` that no box shows explained as hidden under others where they can be
+// (perceive/hidden_objects.hpp).
 Scene estimate_observation(const Catalog& catalog, const Observation& view, const std::vector<int>& ids,
                            const EstimateOptions& options);
 

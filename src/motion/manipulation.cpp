@@ -209,7 +209,7 @@ ActionMotion ManipulationPlanner::plan_pick(int instance) {
     if (o != instance && o != support && w.world.object_hits(model, object, o)) contacts.push_back(o);
   std::vector<int> grasp_touch = contacts;
   grasp_touch.push_back(instance);
-  const std::vector<GraspCandidate> grasps = grasp_candidates(model, w.robot.max_opening);
+  const std::vector<GraspCandidate> grasps = grasp_candidates(model, w.robot.max_opening, object);
   if (grasps.empty()) fail(SRP_E_NO_SOLUTION, "pick " + model.name + ": no grasp fits the gripper's opening");
   int tried = 0, reached = 0, approached = 0, lifted = 0;
   for (size_t k : order_grasps(grasps, object)) {
@@ -271,8 +271,11 @@ ActionMotion ManipulationPlanner::plan_place(int instance, const PlaceTarget& ta
     const auto rest = drop_onto_support(w.world, model, c, target.supporter);
     if (!rest) continue;
     ++resting;
+    // Both the release pose and the resting pose below it must be free: an object released just
+    // above a tray's floor at table height would drop onto the floor, into the tray.
     const Pose release = translated(*rest, Eigen::Vector3d(0, 0, w.options.release_clearance));
     if (w.world.object_in_collision(model, release, {instance})) continue;
+    if (w.world.object_in_collision(model, *rest, {instance, support})) continue;
     ++free;
     // The relation, judged by the scene graph with the object at rest.
     w.world.detach();
@@ -377,6 +380,13 @@ ActionMotion ManipulationPlanner::plan_step(const scene::PlanStep& step, const S
       if (o.object_id == x_id) gx = &o;
     }
     if (ga && gx) preferred = w.world.object_pose(anchor) * ga->camera_from_object.inverse() * gx->camera_from_object;
+  } else if (goal && goal->camera_from_table && on_table && !near) {
+    // On the table: where the goal has it on the table, when it does (its demonstrated spot).
+    for (const auto& o : goal->objects)
+      if (o.object_id == step.arg_object_ids[0]) {
+        const Pose table_from_object = goal->camera_from_table->inverse() * o.camera_from_object;
+        if (table_from_object.translation().z() < 0.02) preferred = table_from_object;
+      }
   }
   return plan_place(x, t, preferred);
 }

@@ -62,7 +62,9 @@ std::vector<Pose> place_candidates(CollisionWorld& world, int object, const Plac
     centre = (ts * s.bbox.center()).head<2>();
     rings(0.5 * std::min(s.bbox.sizes().x(), s.bbox.sizes().y()) - child_radius);
   } else {
-    rings(0.25);
+    // The table: rings out to 45 cm, 5 cm apart, so that an object taken out of a full tray finds
+    // free table beyond the tray's rim (the candidates nearest to where it is come first).
+    for (double r = 0; r <= 0.45 + 1e-9; r += 0.05) radii.push_back(r);
   }
   std::vector<Pose> out;
   // Turned by `yaw` about the table's z axis through the object's box centre, moved by (dx, dy).
@@ -87,7 +89,8 @@ std::vector<Pose> place_candidates(CollisionWorld& world, int object, const Plac
   // so that the budget covers the whole region rather than four yaws of its middle.
   std::vector<Eigen::Vector2d> positions;
   for (double r : radii) {
-    const int directions = r < 1e-9 ? 1 : std::max(8, int(std::ceil(2 * kPi * r / 0.025)));
+    const double spacing = target.supporter < 0 && target.near_parent < 0 ? 0.05 : 0.025;
+    const int directions = r < 1e-9 ? 1 : std::max(8, int(std::ceil(2 * kPi * r / spacing)));
     for (int d = 0; d < directions; ++d) {
       const double a = 2 * kPi * (d + 0.5 * (positions.size() % 2)) / directions;
       positions.push_back(centre + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
@@ -103,7 +106,8 @@ std::vector<Pose> place_candidates(CollisionWorld& world, int object, const Plac
     });
   }
   const double yaws[4] = {0.0, kPi / 2, -kPi / 2, kPi};
-  const size_t limit = size_t(max_candidates) + (preferred ? 40 : 0);
+  const bool on_table = target.supporter < 0 && target.near_parent < 0;
+  const size_t limit = size_t(max_candidates) * (on_table ? 3 : 1) + (preferred ? 40 : 0);
   for (int pass = 0; pass < 4 && out.size() < limit; ++pass)
     for (size_t i = 0; i < positions.size() && out.size() < limit; ++i) {
       const double yaw = yaws[(i + size_t(pass)) % 4];

@@ -3,7 +3,9 @@
 // region. Preference order (documented): (1) the pose the goal scene shows relative to the target
 // (the user's demonstration), also turned by multiples of 45 degrees and nudged by 2 cm (40
 // candidates on top of max_candidates), (2) positions on rings over the target region (at 0, 1/4,
-// 1/2, 3/4 and all of its radius, about 2.5 cm apart along each), nearest to the demonstrated
+// 1/2, 3/4 and all of its radius, about 2.5 cm apart along each; on the table, rings every 5 cm
+// out to 45 cm from where the object is, 5 cm apart along each, and three times the candidate
+// budget, so that free table is found beyond a full tray), nearest to the demonstrated
 // position first when there is a demonstration (so that an object whose own spot is out of reach
 // does not take the middle of a tray that others still need), else from the centre outwards; every
 // position first with one of four yaws (0, 90, -90, 180 degrees from the object's current yaw, in

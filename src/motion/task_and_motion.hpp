@@ -1,8 +1,16 @@
-// Task and motion together: plan the task, then the motion of each step in order; when a step has
-// no feasible motion (no reachable grasp, no feasible place), roll back to the last state with an
-// empty hand, forbid the pick that started the failing pick-and-place as the first action from
-// there, and plan the task again from that state ("try another order"), at most max_replans times,
-// before failing with SRP_E_NO_SOLUTION and the motion planner's reason.
+// Task and motion together: plan the task, then the motion of each step in order. When a step has
+// no feasible motion:
+//  - a place that geometry refuses (no collision-free, reachable resting pose that makes the
+//    relation hold) becomes a constraint that the task planner keeps from then on: that object
+//    may not be put into that container while it holds as many objects as it did (or more), or on
+//    that supporter / near region at all (learned_constraint; the table itself is never ruled
+//    out, a place on it that fails is treated like a failed pick); the task is planned again from the
+//    initial state, so the new plan may order the places differently (supports and large objects
+//    first) or clear the container before it is needed;
+//  - a pick that has no reachable grasp rolls back to the last state with an empty hand, and the
+//    pick that started the failing pick-and-place is forbidden as the first action from there
+//    ("try another order").
+// At most max_replans such replans, then SRP_E_NO_SOLUTION with the motion planner's reasons.
 #pragma once
 
 #include "motion/manipulation.hpp"
@@ -11,9 +19,20 @@
 
 namespace srp::motion {
 
-// Plans the task from `from` (a scene in the initial scene's camera and table frame) with the
-// given ground actions forbidden as the first action (GroundTask::action_name text).
-using TaskPlanner = std::function<scene::RearrangePlan(const Scene& from, const std::vector<std::string>& forbidden_first)>;
+// What the task planner must respect, as ground-action names (GroundTask::action_name text).
+struct PlanConstraints {
+  std::vector<std::string> forbidden_first;  // may not be the plan's first action
+  std::vector<std::string> forbidden;        // prefixes: may not occur at all (task/search.hpp)
+};
+
+// Plans the task from `from` (a scene in the initial scene's camera and table frame).
+using TaskPlanner = std::function<scene::RearrangePlan(const Scene& from, const PlanConstraints& constraints)>;
+
+// Copies the constraints into search options.
+void apply_constraints(const PlanConstraints& constraints, task::SearchOptions& search);
+
+// The forbidden-action prefixes learned from a place step whose motion failed (empty for picks).
+std::vector<std::string> learned_constraint(const scene::PlanStep& failed_place);
 
 struct TaskMotionPlan {
   scene::RearrangePlan first_task;         // the first task plan (problem, graphs, statistics)
@@ -24,7 +43,7 @@ struct TaskMotionPlan {
 };
 
 TaskMotionPlan plan_task_and_motion(const RobotModel& robot, const Catalog& catalog, const Scene& initial, const Scene* goal,
-                                    const TaskPlanner& task_planner, const ManipulationOptions& options, int max_replans = 3);
+                                    const TaskPlanner& task_planner, const ManipulationOptions& options, int max_replans = 8);
 
 // "(pick-from-table mug n0)": the text GroundTask::action_name gives for a step.
 std::string step_text(const scene::PlanStep& step);

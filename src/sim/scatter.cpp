@@ -9,14 +9,6 @@ namespace srp::sim {
 
 namespace {
 
-// Largest horizontal distance of a vertex from the box centre's vertical axis (upright object).
-double footprint_radius(const ObjectModel& m) {
-  double r = 0;
-  const Eigen::Vector2d c = m.bbox.center().head<2>();
-  for (const auto& v : m.mesh_at_lod(1).vertices) r = std::max(r, (v.head<2>().cast<double>() - c).norm());
-  return r;
-}
-
 // An upright object's footprint as a rectangle in the table plane: the distance from a point to it.
 struct Footprint {
   Eigen::Vector2d centre;
@@ -29,6 +21,13 @@ struct Footprint {
 };
 
 }  // namespace
+
+double upright_footprint_radius(const ObjectModel& m) {
+  double r = 0;
+  const Eigen::Vector2d c = m.bbox.center().head<2>();
+  for (const auto& v : m.mesh_at_lod(1).vertices) r = std::max(r, (v.head<2>().cast<double>() - c).norm());
+  return r;
+}
 
 std::vector<PlacedObject> scatter_upright(const Catalog& catalog, const std::vector<int>& object_ids,
                                           const Eigen::AlignedBox2d& region, Rng& rng, double gap,
@@ -52,13 +51,13 @@ std::vector<PlacedObject> scatter_upright(const Catalog& catalog, const std::vec
   std::vector<int> order = object_ids;
   auto radius_of = [&](int id) {
     const ObjectModel* m = catalog.find(id);
-    return m ? footprint_radius(*m) : 0.0;
+    return m ? upright_footprint_radius(*m) : 0.0;
   };
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return radius_of(a) > radius_of(b); });
   for (int id : order) {
     const ObjectModel* m = catalog.find(id);
     if (!m) fail(SRP_E_NOT_FOUND, "scatter: object id " + std::to_string(id) + " not in the catalog");
-    const double r = footprint_radius(*m);
+    const double r = upright_footprint_radius(*m);
     bool placed = false;
     const int draws = allowed ? 400 : 200;
     for (int attempt = 0; attempt < draws && !placed; ++attempt) {

@@ -20,6 +20,9 @@ namespace srp::sim {
 // of, by their box footprints.
 // `allowed` (optional): whether an object of footprint radius r may stand centred at (x, y) (the arm
 // reaches it, a camera sees it); 400 draws then instead of 200.
+// Largest horizontal distance of a vertex from the box centre's vertical axis (object upright).
+double upright_footprint_radius(const ObjectModel& model);
+
 std::vector<PlacedObject> scatter_upright(const Catalog& catalog, const std::vector<int>& object_ids,
                                           const Eigen::AlignedBox2d& region, Rng& rng, double gap = 0.02,
                                           const std::vector<PlacedObject>& keep_clear = {},

@@ -20,6 +20,11 @@ struct SearchOptions {
   // Ground actions (GroundTask::action_name text, e.g. "(pick-from-table mug n0)") that may not be
   // the plan's first action: task-level replanning after a motion failure ("try another order").
   std::vector<std::string> forbidden_first;
+  // Ground actions that may not occur anywhere in the plan: every action whose name begins with
+  // one of these texts ("(place-in plate tray n1" forbids putting the plate into the tray while it
+  // holds one object or more, "(place-on mug box)" that one place). What task-and-motion planning
+  // learns from a place that geometry refused.
+  std::vector<std::string> forbidden;
 };
 
 enum class SearchStatus {
