@@ -1,12 +1,13 @@
 //! Links libsrp and generates the layout tests.
 //!
-//! Linking: SRP_LIB_DIR (the folder holding libsrp.so), else `pkg-config srp`, else the linker's
-//! default paths. The folder is passed on to dependents as DEP_SRP_LIB_DIR and as an rpath for this
-//! package's tests.
+//! Linking: SRP_LIB_DIR (the folder holding libsrp.so) when set, else `pkg-config srp`'s libdir,
+//! else the linker's default paths. The folder is passed on to dependents as DEP_SRP_LIB_DIR and as
+//! an rpath for this package's tests.
 //!
-//! Layout tests: the struct names and fields of the header (SRP_INCLUDE_DIR/srp/srp.h and the
-//! sub-headers it includes, default ../../../include) are read, a C program printing their sizeof/alignof/offsetof is compiled with
-//! the system C compiler ($CC or cc) and run, and its output becomes OUT_DIR/layout_tests.rs.
+//! Layout tests: the struct names and fields of srp/srp.h and the sub-headers it includes are read
+//! from SRP_INCLUDE_DIR when set, else the repository's include/ when this crate sits in it, else
+//! `pkg-config srp`'s includedir; a C program printing their sizeof/alignof/offsetof is compiled
+//! with the system C compiler ($CC or cc) and run, and its output becomes OUT_DIR/layout_tests.rs.
 use std::env;
 use std::fmt::Write as _;
 use std::fs;
@@ -17,6 +18,7 @@ fn main() {
     println!("cargo:rerun-if-env-changed=SRP_LIB_DIR");
     println!("cargo:rerun-if-env-changed=SRP_INCLUDE_DIR");
     println!("cargo:rerun-if-env-changed=CC");
+    println!("cargo:rerun-if-env-changed=PKG_CONFIG_PATH");
     link();
     let out = PathBuf::from(env::var("OUT_DIR").unwrap());
     let tests = match layout_tests(&out) {
@@ -29,12 +31,27 @@ fn main() {
     fs::write(out.join("layout_tests.rs"), tests).unwrap();
 }
 
+/// `pkg-config --variable=NAME srp`, when pkg-config knows srp.
+fn pkg_config_variable(name: &str) -> Option<String> {
+    let o = Command::new("pkg-config").arg(format!("--variable={name}")).arg("srp").output().ok()?;
+    let s = String::from_utf8(o.stdout).ok()?.trim().to_string();
+    (o.status.success() && !s.is_empty()).then(|| s)
+}
+
+/// SRP_INCLUDE_DIR, else the repository's include/ when this crate sits in it, else pkg-config's.
+fn include_dir() -> PathBuf {
+    if let Some(d) = env::var_os("SRP_INCLUDE_DIR").filter(|d| !d.is_empty()) {
+        return PathBuf::from(d);
+    }
+    let repo = PathBuf::from(env::var("CARGO_MANIFEST_DIR").unwrap()).join("../../../include");
+    if repo.join("srp/srp.h").is_file() {
+        return repo;
+    }
+    pkg_config_variable("includedir").map(PathBuf::from).unwrap_or(repo)
+}
+
 fn link() {
-    let dir = env::var("SRP_LIB_DIR").ok().filter(|d| !d.is_empty()).or_else(|| {
-        let o = Command::new("pkg-config").args(["--variable=libdir", "srp"]).output().ok()?;
-        let s = String::from_utf8(o.stdout).ok()?.trim().to_string();
-        (o.status.success() && !s.is_empty()).then_some(s)
-    });
+    let dir = env::var("SRP_LIB_DIR").ok().filter(|d| !d.is_empty()).or_else(|| pkg_config_variable("libdir"));
     if let Some(dir) = dir {
         println!("cargo:rustc-link-search=native={dir}");
         println!("cargo:rustc-link-arg=-Wl,-rpath,{dir}");
@@ -57,7 +74,10 @@ fn header_structs(text: &str) -> Vec<(String, Vec<String>)> {
     let mut rest = clean.as_str();
     while let Some(i) = rest.find("typedef struct") {
         rest = &rest[i + "typedef struct".len()..];
-        let (Some(open), Some(semi)) = (rest.find('{'), rest.find(';')) else { continue };
+        let (open, semi) = match (rest.find('{'), rest.find(';')) {
+            (Some(open), Some(semi)) => (open, semi),
+            _ => continue,
+        };
         if semi < open {
             continue; // an opaque handle: typedef struct X X;
         }
@@ -71,7 +91,10 @@ fn header_structs(text: &str) -> Vec<(String, Vec<String>)> {
                 fields.push(decl[a + 2..b].trim().to_string());
                 continue;
             }
-            let Some(sp) = decl.find(char::is_whitespace) else { continue };
+            let sp = match decl.find(char::is_whitespace) {
+                Some(sp) => sp,
+                None => continue,
+            };
             for d in decl[sp..].split(',') {
                 let d = d.trim().trim_start_matches('*').trim();
                 let ident: String = d.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
@@ -113,9 +136,20 @@ fn public_header_text(header: &Path) -> Result<String, String> {
     Ok(text)
 }
 
+/// offsetof for the generated tests (core::mem::offset_of! needs Rust 1.77; this needs 1.51).
+const OFFSET_OF: &str = "macro_rules! offset_of {
+    ($t:ty, $f:tt) => {{
+        let value = core::mem::MaybeUninit::<$t>::uninit();
+        let base = value.as_ptr();
+        // addr_of! of a field of an uninitialised value reads nothing.
+        let field = unsafe { core::ptr::addr_of!((*base).$f) };
+        field as usize - base as usize
+    }};
+}
+";
+
 fn layout_tests(out: &Path) -> Result<String, String> {
-    let manifest = PathBuf::from(env::var("CARGO_MANIFEST_DIR").unwrap());
-    let include = env::var("SRP_INCLUDE_DIR").map(PathBuf::from).unwrap_or_else(|_| manifest.join("../../../include"));
+    let include = include_dir();
     let header = include.join("srp/srp.h");
     let text = public_header_text(&header)?;
     let structs = header_structs(&text);
@@ -149,6 +183,7 @@ fn layout_tests(out: &Path) -> Result<String, String> {
     let o = Command::new(&exe).output().map_err(|e| format!("{}: {e}", exe.display()))?;
     let printed = String::from_utf8_lossy(&o.stdout).to_string();
     let mut rs = String::from("// Generated by srp-sys/build.rs from the C compiler's view of srp.h.\n");
+    rs.push_str(OFFSET_OF);
     let mut current = String::new();
     for line in printed.lines() {
         let parts: Vec<&str> = line.split_whitespace().collect();
@@ -164,7 +199,7 @@ fn layout_tests(out: &Path) -> Result<String, String> {
         } else if let [path, offset] = parts[..] {
             let (name, field) = path.split_once('.').unwrap();
             let field = if RUST_KEYWORDS.contains(&field) { format!("r#{field}") } else { field.to_string() };
-            writeln!(rs, "    assert_eq!(core::mem::offset_of!(crate::{name}, {field}), {offset}, \"offsetof({name}, {field})\");").unwrap();
+            writeln!(rs, "    assert_eq!(offset_of!(crate::{name}, {field}), {offset}, \"offsetof({name}, {field})\");").unwrap();
         }
     }
     if !current.is_empty() {

@@ -8,7 +8,7 @@
 //! header. Adding a header function is one line in the `extern "C"` block below.
 #![allow(non_camel_case_types)]
 
-use core::ffi::{c_char, c_int, c_void};
+use std::os::raw::{c_char, c_int, c_void};
 
 // ---- Versions -----------------------------------------------------------------------------------
 pub const SRP_VERSION_MAJOR: u32 = 0;

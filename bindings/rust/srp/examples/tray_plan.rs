@@ -27,7 +27,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let data = args
         .next()
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../data"));
+        .unwrap_or_else(|| PathBuf::from(env!("SRP_CRATE_DATA_DIR")));
     let work = args.next().map(PathBuf::from).unwrap_or_else(|| std::env::temp_dir().join("srp-tray-plan"));
     println!("libsrp {}", srp::version_string());
     let catalog = srp::Catalog::tableware(&work.join("tableware"))?;

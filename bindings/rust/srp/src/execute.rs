@@ -1,7 +1,7 @@
 //! Execution: srp_execute with a Rust controller or the simulated robot (srp_sim_robot_*), and
 //! the execution report (srp_execution_report_*).
 use std::any::Any;
-use std::ffi::c_void;
+use std::os::raw::c_void;
 use std::marker::PhantomData;
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::ptr;
@@ -317,7 +317,7 @@ impl Controller for SimRobot<'_> {
         self.raw.joint_state.is_some()
     }
     fn joint_state(&mut self, q: &mut [f64]) -> bool {
-        self.raw.joint_state.is_some_and(|f| unsafe { f(self.raw.user, q.as_mut_ptr(), q.len() as i32) == 0 })
+        self.raw.joint_state.map_or(false, |f| unsafe { f(self.raw.user, q.as_mut_ptr(), q.len() as i32) == 0 })
     }
     fn observes(&self) -> bool {
         self.raw.observe.is_some()

@@ -8,7 +8,7 @@
 //! Handles free themselves on `Drop`. Immutable handles (Catalog, SceneGraph, Domain, TaskPlan,
 //! Robot) are `Send + Sync`; per-thread ones (Scene) are `Send` only. Callbacks catch panics and never
 //! unwind into C.
-use std::ffi::{c_char, c_void};
+use std::os::raw::{c_char, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::RwLock;
 

@@ -1,6 +1,6 @@
 //! Scenes (srp_scene_*), RGB-D frames (srp_frame_*) and perception (srp_estimate).
 use std::any::Any;
-use std::ffi::{c_int, c_void};
+use std::os::raw::{c_int, c_void};
 use std::marker::PhantomData;
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::path::Path;

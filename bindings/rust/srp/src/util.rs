@@ -1,5 +1,6 @@
 //! Helpers shared by the wrappers: strings, paths, the (buf, capacity, needed) convention.
-use std::ffi::{c_char, CStr, CString};
+use std::ffi::{CStr, CString};
+use std::os::raw::c_char;
 use std::path::Path;
 
 use crate::error::{check, Error, Result};

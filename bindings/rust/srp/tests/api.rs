@@ -4,15 +4,14 @@
 #![allow(clippy::field_reassign_with_default)]
 
 use std::path::PathBuf;
-use std::sync::OnceLock;
+use std::sync::Mutex;
 
 use srp::sys;
 use srp::ErrorKind;
 
+/// libsrp's data folder, as srp's build script found it (SRP_DATA_DIR, the repository, pkg-config).
 fn data() -> PathBuf {
-    std::env::var_os("SRP_DATA_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../data"))
+    PathBuf::from(env!("SRP_CRATE_DATA_DIR"))
 }
 
 fn work(name: &str) -> PathBuf {
@@ -21,8 +20,10 @@ fn work(name: &str) -> PathBuf {
 }
 
 fn catalog() -> &'static srp::Catalog {
-    static C: OnceLock<srp::Catalog> = OnceLock::new();
-    C.get_or_init(|| srp::Catalog::tableware(&work("tableware")).expect("tableware"))
+    // Written once, kept for the whole run (std::sync::OnceLock needs Rust 1.70).
+    static C: Mutex<Option<&'static srp::Catalog>> = Mutex::new(None);
+    let mut c = C.lock().unwrap_or_else(|e| e.into_inner());
+    *c.get_or_insert_with(|| Box::leak(Box::new(srp::Catalog::tableware(&work("tableware")).expect("tableware"))))
 }
 
 #[test]

@@ -4,10 +4,9 @@ use std::path::PathBuf;
 use srp::sys;
 use srp::ErrorKind;
 
+/// libsrp's data folder, as srp's build script found it (SRP_DATA_DIR, the repository, pkg-config).
 fn data() -> PathBuf {
-    std::env::var_os("SRP_DATA_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../data"))
+    PathBuf::from(env!("SRP_CRATE_DATA_DIR"))
 }
 
 fn robot() -> srp::Robot {
