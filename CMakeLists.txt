@@ -144,20 +144,32 @@ add_executable(srp_cli ${SRP_CLI_SOURCES})
 set_target_properties(srp_cli PROPERTIES OUTPUT_NAME srp)
 target_link_libraries(srp_cli PRIVATE srp_internal opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_options(srp_cli PRIVATE ${SRP_WARNINGS})
-target_compile_definitions(srp_cli PRIVATE SRP_DEMO_SCENE="${CMAKE_SOURCE_DIR}/data/demo_scene.json"
-                                           SRP_ROBOT_CONFIG="${CMAKE_SOURCE_DIR}/data/robots/fetch_like.robot.json")
+# The tool finds its data (data/: the demo and tray scenes, the robots) relative to itself:
+# <prefix>/<bindir>/../<datadir>/srp/data once installed, and the same relative path in the build
+# tree, where build/share/srp/data links to the source's data/ (cli/data_dir.hpp). No source path
+# is compiled in, so an installed prefix can be moved. --version prints the project version.
+include(GNUInstallDirs)
+file(RELATIVE_PATH SRP_DATA_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/srp/data)
+target_compile_definitions(srp_cli PRIVATE SRP_DATA_FROM_BIN="${SRP_DATA_FROM_BIN}" SRP_PROJECT_VERSION="${PROJECT_VERSION}")
+get_filename_component(SRP_BUILD_DATA_DIR ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/${SRP_DATA_FROM_BIN} ABSOLUTE)
+if(NOT EXISTS ${SRP_BUILD_DATA_DIR})
+  get_filename_component(parent ${SRP_BUILD_DATA_DIR} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/data ${SRP_BUILD_DATA_DIR} SYMBOLIC)
+endif()
 
 # ---- Install (README "Bindings and install") --------------------------------------------------
 # libsrp.so (SONAME libsrp.so.0, with the libsrp.so dev symlink), include/srp/srp.h, the CMake package
-# (find_package(srp CONFIG) -> srp::srp) and srp.pc. libsrp.so links its dependencies privately and
+# (find_package(srp CONFIG) -> srp::srp), srp.pc (its pkgdatadir: share/srp), the srp tool and
+# share/srp/data. libsrp.so links its dependencies privately and
 # the header is plain C, so neither the package nor srp.pc requires anything else.
 # tests/consumer/run_consumer.cmake installs into a scratch prefix and builds a C program against it.
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS srp EXPORT srpTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The include folder comes from srp's INSTALL_INTERFACE alone (an INCLUDES DESTINATION here would
+# list it a second time in srpTargets.cmake).
+install(TARGETS srp EXPORT srpTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS srp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/srp/data)
 install(DIRECTORY include/srp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(SRP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/srp)
 install(EXPORT srpTargets NAMESPACE srp:: DESTINATION ${SRP_INSTALL_CMAKEDIR})
@@ -171,7 +183,7 @@ install(FILES ${CMAKE_BINARY_DIR}/install/srpConfig.cmake ${CMAKE_BINARY_DIR}/in
   DESTINATION ${SRP_INSTALL_CMAKEDIR})
 # srp.pc finds its prefix from its own location, so `cmake --install --prefix P` anywhere works.
 file(RELATIVE_PATH SRP_PC_UP "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
-foreach(kind LIBDIR INCLUDEDIR)
+foreach(kind LIBDIR INCLUDEDIR DATADIR)
   if(IS_ABSOLUTE "${CMAKE_INSTALL_${kind}}")
     set(SRP_PC_${kind} "${CMAKE_INSTALL_${kind}}")
   else()
@@ -182,6 +194,7 @@ file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/install/srp.pc @ONLY CONTENT [=[
 prefix=${pcfiledir}/@SRP_PC_UP@
 libdir=@SRP_PC_LIBDIR@
 includedir=@SRP_PC_INCLUDEDIR@
+pkgdatadir=@SRP_PC_DATADIR@/srp
 
 Name: srp
 Description: Semantic Robot Programming with DIGEST perception (C ABI)

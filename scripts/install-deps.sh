@@ -11,7 +11,8 @@ PACKAGES=(
   libmeshoptimizer-dev nlohmann-json3-dev libbullet-dev liburdfdom-dev
   libgtest-dev googletest
   clang libclang-rt-14-dev valgrind libpng-dev
-  python3-numpy python3-pytest python3-pip python3-setuptools python3-venv
+  python3-numpy python3-pytest python3-pip python3-setuptools python3-venv python3-wheel
+  cargo
 )
 if [ "${1:-}" = "--baselines" ]; then PACKAGES+=(libpcl-dev); fi
 missing=()

@@ -67,6 +67,9 @@ if(TARGET c_execute_test)
   target_compile_definitions(c_execute_test PRIVATE SRP_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 endif()
 
+# ---- The srp tool: help, version, exit status, bench/eval BOP files, the installed tool moved ----
+add_subdirectory(cli)
+
 # ---- The C examples (examples/), run as a user would: tests/examples/ ---------------------------
 if(SRP_BUILD_EXAMPLES)
   add_subdirectory(examples)

@@ -11,10 +11,20 @@
 
 namespace srp::cli {
 
+// A command line the tool cannot run: an unknown option, a missing or malformed value, a wrong
+// number of arguments. The tool exits with status 2 for it (1 for every other error).
+class UsageError : public Error {
+ public:
+  explicit UsageError(const std::string& message) : Error(SRP_E_INVALID_ARG, message) {}
+};
+[[noreturn]] inline void usage_fail(const std::string& message) { throw UsageError(message); }
+
 class Args {
  public:
-  // `flags` are options that take no value; every other --name takes one.
-  Args(int argc, char** argv, int first, const std::set<std::string>& flags = {}) {
+  // `flags` are options that take no value; every other --name takes one. A non-empty `known` makes
+  // any other --name a usage error as soon as it is met (before it could take the next argument).
+  Args(int argc, char** argv, int first, const std::set<std::string>& flags = {},
+       const std::set<std::string>& known = {}) {
     for (int i = first; i < argc; ++i) {
       std::string a = argv[i];
       if (a.size() > 2 && a.compare(0, 2, "--") == 0) {
@@ -23,10 +33,12 @@ class Args {
         if (eq != std::string::npos) {
           value = name.substr(eq + 1);
           name = name.substr(0, eq);
-        } else if (flags.count(name)) {
+        }
+        if (!known.empty() && !known.count(name)) usage_fail("unknown option --" + name);
+        if (eq == std::string::npos && flags.count(name)) {
           value = "1";
-        } else {
-          if (i + 1 >= argc) fail(SRP_E_INVALID_ARG, "--" + name + " needs a value");
+        } else if (eq == std::string::npos) {
+          if (i + 1 >= argc) usage_fail("--" + name + " needs a value");
           value = argv[++i];
         }
         options_[name] = value;
@@ -49,20 +61,20 @@ class Args {
       if (used == get(name).size()) return v;
     } catch (...) {
     }
-    fail(SRP_E_INVALID_ARG, "--" + name + " expects an integer, got '" + get(name) + "'");
+    usage_fail("--" + name + " expects an integer, got '" + get(name) + "'");
   }
   double get_double(const std::string& name, double fallback) const {
     if (!has(name)) return fallback;
     const std::string v = get(name);
     char* end = nullptr;
     const double d = std::strtod(v.c_str(), &end);
-    if (v.empty() || *end != '\0') fail(SRP_E_INVALID_ARG, "--" + name + " expects a number, got '" + v + "'");
+    if (v.empty() || *end != '\0') usage_fail("--" + name + " expects a number, got '" + v + "'");
     return d;
   }
   // Fails on any option not in `known`, so a typo is an error rather than silently ignored.
   void allow_only(const std::set<std::string>& known) const {
     for (const auto& kv : options_)
-      if (!known.count(kv.first)) fail(SRP_E_INVALID_ARG, "unknown option --" + kv.first);
+      if (!known.count(kv.first)) usage_fail("unknown option --" + kv.first);
   }
 
  private:

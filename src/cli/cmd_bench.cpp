@@ -1,6 +1,7 @@
-// srp bench: DIGEST over a whole BOP dataset, writing the BOP results CSV that `srp eval` scores.
-//   srp bench DATASET [--out RESULTS.csv (default srp_results.csv here)] [--detections FILE] [--scenes N] [--images K]
-//             [--mode 6dof|3dof] [--particles P] [--iterations I] [--seed S] [--threads T] [--budget S]
+// srp bench: DIGEST over a whole BOP dataset, writing the BOP results CSV that `srp eval` scores and
+// beside it test_targets_bop19.json (BOP's targets file for the images estimated, which the BOP
+// toolkit needs); `srp bench --help` (cli/help.cpp) lists the options. --method NAME names the CSV
+// the BOP way, NAME_DATASET-test.csv.
 // The frames, their detections (FILE in each scene folder, default detections_gt.json, else the GT
 // visible boxes) and N_c (the image's GT instance count) as sim/bench_frames.hpp reads them. The
 // mode defaults to 3dof for sets whose dataset_info.json says "pose_mode": "upright", else 6dof.
@@ -12,6 +13,7 @@
 // (IoU >= 0.5; the right label top-scored, or among the box's scores) is printed.
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/help.hpp"
 #include "cli/detector_args.hpp"
 #include "cli/estimate_args.hpp"
 #include "io/bop.hpp"
@@ -23,6 +25,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <optional>
 
 namespace srp::cli {
@@ -49,25 +52,64 @@ struct LinemodRecall {
   }
 };
 
+// --out, or with --method the BOP name METHOD_DATASET-test.csv inside --out (a folder, default .).
+fs::path results_path(const Args& args, const fs::path& dataset) {
+  if (!args.has("method")) return args.get("out", "srp_results.csv");  // the dataset may be read-only
+  const std::string method = args.get("method");
+  if (method.empty() || method.find_first_of("_/ ") != std::string::npos)
+    usage_fail("--method: a BOP method name has no '_', '/' or space, got '" + method + "'");
+  std::string name = fs::absolute(dataset).lexically_normal().filename().string();
+  if (name.empty()) name = fs::absolute(dataset).lexically_normal().parent_path().filename().string();
+  const fs::path dir = args.get("out", ".");
+  fs::create_directories(dir);
+  return dir / (method + "_" + name + "-test.csv");
+}
+
+// "m:ss" (or "h:mm:ss").
+std::string clock_text(double seconds) {
+  const long s = long(seconds + 0.5);
+  char buf[32];
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
+  else std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
+  return buf;
+}
+
+// One stderr line per image: "image i of N (scene S, image M): T elapsed, ETA E" (ETA from the mean
+// time of the images done); the image's search progress bar beneath it on a terminal.
+struct BenchProgress {
+  int total = 0, done = 0;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  void begin_image(int scene_id, int im_id) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::string eta = done == 0 ? "--" : clock_text(elapsed / done * (total - done));
+    std::fprintf(stderr, "image %d of %d (scene %d, image %d): %s elapsed, ETA %s\n", done + 1, total, scene_id, im_id,
+                 clock_text(elapsed).c_str(), eta.c_str());
+    std::fflush(stderr);
+  }
+  void end_image() { ++done; }
+};
+
+// test_targets_bop19.json: per image estimated, each object's GT instances that `srp eval` counts as
+// targets (the GT visible boxes); images without scene_gt_info.json have none.
+void add_targets(const sim::BenchFrame& f, std::vector<BopTarget>& targets) {
+  std::map<int, int> per_object;
+  for (const Detection& g : f.gt_boxes) ++per_object[g.best_label()];
+  for (const auto& [obj_id, n] : per_object) targets.push_back({f.scene_id, f.im_id, obj_id, n});
+}
+
 }  // namespace
 
 int cmd_bench(int argc, char** argv) {
-  Args args(argc, argv, 2, estimate_flag_names());
-  std::set<std::string> known = estimate_option_names();
-  known.insert({"out", "detections", "scenes", "images", "extra-detections"});
-  const std::set<std::string> detector_flags = detector_option_names();
-  known.insert(detector_flags.begin(), detector_flags.end());
-  args.allow_only(known);
+  const Args args = parse_args(argc, argv, "bench");
   const bool linemod = wants_linemod(args);
   const int extra_detections = args.get_int("extra-detections", 0);
-  if (extra_detections < 0) fail(SRP_E_INVALID_ARG, "--extra-detections must be >= 0");
+  if (extra_detections < 0) usage_fail("--extra-detections must be >= 0");
   std::optional<LinemodDetector> detector;
   LinemodRecall recall;
   std::vector<double> detect_seconds;
-  if (args.positional().size() != 1)
-    fail(SRP_E_INVALID_ARG, "usage: srp bench DATASET [--out RESULTS.csv] [--detections FILE] [--scenes N] [--images K]");
+  if (args.positional().size() != 1) usage_fail("expected one argument: srp bench DATASET [options]");
   const fs::path dataset = args.positional()[0];
-  const fs::path out = args.get("out", "srp_results.csv");  // the dataset may be read-only
+  const fs::path out = results_path(args, dataset);
   if (!fs::is_directory(dataset / "test")) fail(SRP_E_NOT_FOUND, (dataset / "test").string() + ": no such folder (a BOP dataset)");
   const Catalog catalog = load_catalog((dataset / "models").string());
   const EstimateOptions base =
@@ -78,9 +120,14 @@ int cmd_bench(int argc, char** argv) {
   frames.max_images = args.get_int("images", frames.max_images);
 
   std::vector<BopResult> results;
+  std::vector<BopTarget> targets;
   std::vector<double> seconds;
   int images = 0, failures = 0;
+  BenchProgress progress;
+  progress.total = sim::count_bench_frames(dataset.string(), frames);
   sim::for_each_bench_frame(dataset.string(), frames, [&](const sim::BenchFrame& f) {
+    progress.begin_image(f.scene_id, f.im_id);
+    add_targets(f, targets);
     std::vector<Detection> detections = f.detections;
     int count = f.target_count;
     if (linemod) {
@@ -103,7 +150,7 @@ int cmd_bench(int argc, char** argv) {
     }
     EstimateOptions o = base;
     if (f.camera_from_table) o.camera_from_table = f.camera_from_table;
-    o.progress = terminal_progress("scene " + std::to_string(f.scene_id) + " image " + std::to_string(f.im_id));
+    o.progress = terminal_progress("  scene " + std::to_string(f.scene_id) + " image " + std::to_string(f.im_id));
     const auto t0 = std::chrono::steady_clock::now();
     try {
       if (detections.empty() || count < 1) fail(SRP_E_NO_SOLUTION, "no detections");
@@ -119,9 +166,12 @@ int cmd_bench(int argc, char** argv) {
       ++failures;
     }
     end_terminal_progress();
+    progress.end_image();
     ++images;
   });
   write_results_csv(results, out.string());
+  const fs::path targets_path = out.parent_path() / "test_targets_bop19.json";
+  write_bop_targets(targets, targets_path.string());
   std::vector<double> sorted = seconds;
   std::sort(sorted.begin(), sorted.end());
   std::printf("%d images (%d without a result), %zu objects estimated, median %.2f s per image -> %s\n", images, failures,
@@ -136,7 +186,9 @@ int cmd_bench(int argc, char** argv) {
   std::string subset;
   if (args.has("scenes")) subset += " --scenes " + args.get("scenes");
   if (args.has("images")) subset += " --images " + args.get("images");
-  std::printf("score it: srp eval %s %s%s\n", dataset.string().c_str(), out.string().c_str(), subset.c_str());
+  std::printf("BOP targets of these images: %s\n", targets_path.string().c_str());
+  std::printf("score it: srp eval %s %s%s --targets %s\n", dataset.string().c_str(), out.string().c_str(), subset.c_str(),
+              targets_path.string().c_str());
   return 0;
 }
 

@@ -1,6 +1,7 @@
 // srp tableware DIR, srp catalog PATH
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/help.hpp"
 #include "model/catalog.hpp"
 #include "model/tableware.hpp"
 
@@ -9,9 +10,8 @@
 namespace srp::cli {
 
 int cmd_tableware(int argc, char** argv) {
-  Args args(argc, argv, 2);
-  args.allow_only({});
-  if (args.positional().size() != 1) fail(SRP_E_INVALID_ARG, "usage: srp tableware DIR");
+  const Args args = parse_args(argc, argv, "tableware");
+  if (args.positional().size() != 1) usage_fail("expected one argument: srp tableware DIR");
   const std::string path = write_tableware(args.positional()[0]);
   std::printf("%s\n", path.c_str());
   return 0;
@@ -25,9 +25,8 @@ static const char* symmetry_name(Symmetry s) {
 }
 
 int cmd_catalog(int argc, char** argv) {
-  Args args(argc, argv, 2);
-  args.allow_only({});
-  if (args.positional().size() != 1) fail(SRP_E_INVALID_ARG, "usage: srp catalog PATH");
+  const Args args = parse_args(argc, argv, "catalog");
+  if (args.positional().size() != 1) usage_fail("expected one argument: srp catalog PATH");
   const Catalog catalog = load_catalog(args.positional()[0]);
   std::printf("%-4s %-16s %9s %8s  %-10s %-7s %6s  %s\n", "id", "name", "triangles", "diam_mm", "symmetry",
               "support", "grasps", "lods");

@@ -1,7 +1,9 @@
 // srp demo: the main job until perception and planning land — write the built-in tableware catalog,
-// render the bundled tray scene (data/demo_scene.json), write depth/label/overlay PNGs.
+// render the bundled tray scene (demo_scene.json of cli/data_dir.hpp's data folder), write depth/label/overlay PNGs.
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/help.hpp"
+#include "cli/data_dir.hpp"
 #include "cli/render_scene.hpp"
 #include "io/scene_json.hpp"
 #include "model/tableware.hpp"
@@ -9,17 +11,13 @@
 #include <cstdio>
 #include <filesystem>
 
-#ifndef SRP_DEMO_SCENE
-#define SRP_DEMO_SCENE "data/demo_scene.json"
-#endif
-
 namespace srp::cli {
 
 int cmd_demo(int argc, char** argv) {
-  Args args(argc, argv, 2);
-  args.allow_only({"out", "scene", "backend"});
+  const Args args = parse_args(argc, argv, "demo");
+  if (!args.positional().empty()) usage_fail("srp demo takes no arguments, only options");
   const std::filesystem::path out = args.get("out", "srp-demo");
-  const std::string scene_path = args.get("scene", SRP_DEMO_SCENE);
+  const std::string scene_path = args.has("scene") ? args.get("scene") : data_file("demo_scene.json", "--scene");
   const std::string catalog_path = write_tableware((out / "catalog").string());
   const SceneFile file = read_scene_json(scene_path);
   RenderSceneOptions options;

@@ -11,6 +11,7 @@
 // overlay draws each object's silhouette and label colour over the colour image (or the depth).
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/help.hpp"
 #include "cli/detector_args.hpp"
 #include "cli/estimate_args.hpp"
 #include "io/image_io.hpp"
@@ -69,19 +70,12 @@ CameraFile read_camera_json(const std::string& path) {
 }  // namespace
 
 int cmd_estimate(int argc, char** argv) {
-  Args args(argc, argv, 2, estimate_flag_names());
-  std::set<std::string> known = estimate_option_names();
-  known.insert({"catalog", "depth", "camera", "detections", "count", "rgb", "out", "overlay", "detections-out"});
-  const std::set<std::string> detector_flags = detector_option_names();
-  known.insert(detector_flags.begin(), detector_flags.end());
-  args.allow_only(known);
-  const char* usage = " (srp estimate --catalog C --depth D.png --camera CAM.json "
-                      "(--detections DET.json | --detector linemod) --count N [--out SCENE.json] [--overlay OUT.png])";
+  const Args args = parse_args(argc, argv, "estimate");
   for (const char* required : {"catalog", "depth", "camera", "count"})
-    if (!args.has(required)) fail(SRP_E_INVALID_ARG, std::string("--") + required + " is required" + usage);
+    if (!args.has(required)) usage_fail(std::string("--") + required + " is required (srp estimate --help)");
+  if (!args.positional().empty()) usage_fail("srp estimate takes options only, not '" + args.positional()[0] + "'");
   const bool linemod = wants_linemod(args);
-  if (linemod == args.has("detections"))
-    fail(SRP_E_INVALID_ARG, std::string("give exactly one of --detections and --detector") + usage);
+  if (linemod == args.has("detections")) usage_fail("give exactly one of --detections and --detector");
   const std::string catalog_path = args.get("catalog");
   const Catalog catalog = catalog_path == "tableware" ? make_tableware() : load_catalog(catalog_path);
   const CameraFile cam = read_camera_json(args.get("camera"));

@@ -1,6 +1,7 @@
 // srp gen SET OUT_DIR: writes a named synthetic benchmark set as a BOP dataset.
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/help.hpp"
 #include "model/catalog.hpp"
 #include "model/tableware.hpp"
 #include "sim/benchmark_sets.hpp"
@@ -11,16 +12,14 @@
 namespace srp::cli {
 
 int cmd_gen(int argc, char** argv) {
-  Args args(argc, argv, 2);
-  args.allow_only({"seed", "catalog", "scenes", "images", "det-jitter", "det-confusion", "det-false-positives"});
-  if (args.positional().size() != 2)
-    fail(SRP_E_INVALID_ARG, "usage: srp gen SET OUT_DIR [--seed S] [--catalog PATH] [--scenes N] [--images K]");
+  const Args args = parse_args(argc, argv, "gen");
+  if (args.positional().size() != 2) usage_fail("expected two arguments: srp gen SET OUT_DIR [options]");
   sim::DatasetSpec spec = sim::benchmark_set(args.positional()[0]);
   if (args.has("scenes")) spec = sim::with_scene_count(spec, args.get_int("scenes", spec.scenes));
   spec.images_per_scene = args.get_int("images", 1);
   auto get_double = [&](const char* name, double fallback) {
     const double d = args.get_double(name, fallback);
-    if (!(d >= 0)) fail(SRP_E_INVALID_ARG, std::string("--") + name + " expects a number >= 0, got '" + args.get(name) + "'");
+    if (!(d >= 0)) usage_fail(std::string("--") + name + " expects a number >= 0, got '" + args.get(name) + "'");
     return d;
   };
   spec.detections.jitter = get_double("det-jitter", 0.0);
@@ -29,7 +28,7 @@ int cmd_gen(int argc, char** argv) {
   const std::string seed_text = args.get("seed", "1");
   char* end = nullptr;
   const unsigned long long seed = std::strtoull(seed_text.c_str(), &end, 10);
-  if (seed_text.empty() || *end || seed_text[0] == '-') fail(SRP_E_INVALID_ARG, "--seed expects a non-negative integer, got '" + seed_text + "'");
+  if (seed_text.empty() || *end || seed_text[0] == '-') usage_fail("--seed expects a non-negative integer, got '" + seed_text + "'");
   const std::string catalog_path = args.get("catalog", "tableware");
   const Catalog catalog = catalog_path == "tableware" ? make_tableware() : load_catalog(catalog_path);
   const sim::DatasetSummary s = sim::write_dataset(catalog, spec, uint64_t(seed), args.positional()[1]);

@@ -2,6 +2,7 @@
 // `dot` on PATH) SVG.
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/help.hpp"
 #include "cli/scene_args.hpp"
 #include "io/scene_json.hpp"
 #include "model/tableware.hpp"
@@ -39,18 +40,15 @@ scene::SceneGraphOptions graph_options_from_args(const Args& args) {
     try {
       o.near.distance_factor = std::stod(args.get("near-factor"));
     } catch (...) {
-      fail(SRP_E_INVALID_ARG, "--near-factor expects a number, got '" + args.get("near-factor") + "'");
+      usage_fail("--near-factor expects a number, got '" + args.get("near-factor") + "'");
     }
   }
   return o;
 }
 
 int cmd_graph(int argc, char** argv) {
-  Args args(argc, argv, 2, {"no-near"});
-  args.allow_only({"catalog", "dot", "json", "svg", "no-near", "near-factor"});
-  if (args.positional().size() != 1)
-    fail(SRP_E_INVALID_ARG, "usage: srp graph SCENE.json [--catalog PATH|tableware] [--dot OUT.dot] [--json OUT.json] "
-                            "[--svg OUT.svg] [--no-near] [--near-factor F]");
+  const Args args = parse_args(argc, argv, "graph");
+  if (args.positional().size() != 1) usage_fail("expected one argument: srp graph SCENE.json [options]");
   const SceneFile file = read_scene_json(args.positional()[0]);
   const Catalog catalog = catalog_for_scene(args, file);
   const scene::SceneGraph g = scene::build_scene_graph(catalog, file.scene, graph_options_from_args(args));

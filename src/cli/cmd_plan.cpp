@@ -2,6 +2,7 @@
 // scene's relations true, each step with the relation it establishes; optionally the PDDL.
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/help.hpp"
 #include "cli/scene_args.hpp"
 #include "io/scene_json.hpp"
 #include "scene/rearrange.hpp"
@@ -22,7 +23,7 @@ task::Planner parse_planner(const std::string& s) {
   if (s == "bfs") return task::Planner::BFS;
   if (s == "astar") return task::Planner::AStar;
   if (s == "gbfs") return task::Planner::GBFS;
-  fail(SRP_E_INVALID_ARG, "--planner must be bfs, astar or gbfs (got '" + s + "')");
+  usage_fail("--planner must be bfs, astar or gbfs (got '" + s + "')");
 }
 
 // --near P:C[,P:C...]: declared goal near pairs (parent id : child id), as srp_plan_options.
@@ -35,7 +36,7 @@ std::vector<std::pair<int, int>> parse_near_pairs(const std::string& text) {
     int parent = 0, child = 0;
     char extra = 0;
     if (std::sscanf(item.c_str(), "%d:%d%c", &parent, &child, &extra) != 2 || parent == child)
-      fail(SRP_E_INVALID_ARG, "--near expects PARENT_ID:CHILD_ID[,...] with two different ids, got '" + item + "'");
+      usage_fail("--near expects PARENT_ID:CHILD_ID[,...] with two different ids, got '" + item + "'");
     out.emplace_back(parent, child);
     start = end + 1;
   }
@@ -45,13 +46,9 @@ std::vector<std::pair<int, int>> parse_near_pairs(const std::string& text) {
 }  // namespace
 
 int cmd_plan(int argc, char** argv) {
-  Args args(argc, argv, 2, {"no-near"});
-  args.allow_only({"init", "goal", "catalog", "pddl", "planner", "domain", "max-nodes", "time-limit", "no-near",
-                   "near-factor", "near"});
+  const Args args = parse_args(argc, argv, "plan");
   if (!args.positional().empty() || !args.has("init") || !args.has("goal"))
-    fail(SRP_E_INVALID_ARG, "usage: srp plan --init A.json --goal B.json [--catalog PATH|tableware] [--pddl DIR] "
-                            "[--planner bfs|astar|gbfs] [--domain D.pddl] [--max-nodes N] [--time-limit S] "
-                            "[--near PARENT_ID:CHILD_ID,...] [--no-near] [--near-factor F]");
+    usage_fail("--init and --goal are required, and no other arguments: srp plan --init A.json --goal B.json [options]");
   const SceneFile init = read_scene_json(args.get("init"));
   const SceneFile goal = read_scene_json(args.get("goal"));
   const Catalog catalog = catalog_for_scene(args, init);
@@ -60,13 +57,13 @@ int cmd_plan(int argc, char** argv) {
   options.graph = graph_options_from_args(args);
   options.search.planner = parse_planner(args.get("planner", "astar"));
   const int max_nodes = args.get_int("max-nodes", int(options.search.max_nodes));
-  if (max_nodes < 0) fail(SRP_E_INVALID_ARG, "--max-nodes must be >= 0");
+  if (max_nodes < 0) usage_fail("--max-nodes must be >= 0");
   options.search.max_nodes = size_t(max_nodes);
   if (args.has("time-limit")) {
     try {
       options.search.time_limit_s = std::stod(args.get("time-limit"));
     } catch (...) {
-      fail(SRP_E_INVALID_ARG, "--time-limit expects seconds, got '" + args.get("time-limit") + "'");
+      usage_fail("--time-limit expects seconds, got '" + args.get("time-limit") + "'");
     }
   }
   std::optional<task::Domain> user_domain;

@@ -1,6 +1,7 @@
 // srp render SCENE.json: depth (16-bit PNG, millimetres), labels and an overlay PNG.
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/help.hpp"
 #include "cli/render_scene.hpp"
 #include "io/scene_json.hpp"
 
@@ -9,9 +10,8 @@
 namespace srp::cli {
 
 int cmd_render(int argc, char** argv) {
-  Args args(argc, argv, 2);
-  args.allow_only({"catalog", "out", "backend", "lod", "color"});
-  if (args.positional().size() != 1) fail(SRP_E_INVALID_ARG, "usage: srp render SCENE.json [options]");
+  const Args args = parse_args(argc, argv, "render");
+  if (args.positional().size() != 1) usage_fail("expected one argument: srp render SCENE.json [options]");
   const SceneFile file = read_scene_json(args.positional()[0]);
   const std::string catalog_path = args.get("catalog", file.catalog_path);
   if (catalog_path.empty())

@@ -3,6 +3,7 @@
 // symmetry fields (millimetres) for `srp eval --symmetries FILE`.
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/help.hpp"
 #include "model/bop_symmetries.hpp"
 #include "model/catalog.hpp"
 #include "model/geometric_symmetry.hpp"
@@ -12,13 +13,11 @@
 namespace srp::cli {
 
 int cmd_symmetries(int argc, char** argv) {
-  Args args(argc, argv, 2, {"tests"});
-  args.allow_only({"tolerance", "out", "tests"});
-  if (args.positional().size() != 1)
-    fail(SRP_E_INVALID_ARG, "usage: srp symmetries PATH [--tolerance MM] [--out FILE] [--tests]");
+  const Args args = parse_args(argc, argv, "symmetries");
+  if (args.positional().size() != 1) usage_fail("expected one argument: srp symmetries PATH [options]");
   SymmetrySearchOptions options;
   options.tolerance = args.get_double("tolerance", options.tolerance * 1000) / 1000;
-  if (!(options.tolerance > 0)) fail(SRP_E_INVALID_ARG, "--tolerance: must be > 0 (millimetres)");
+  if (!(options.tolerance > 0)) usage_fail("--tolerance: must be > 0 (millimetres)");
   Catalog catalog = load_catalog(args.positional()[0]);
   std::printf("tolerance %.1f mm (largest surface deviation of a symmetry)\n", options.tolerance * 1000);
   for (ObjectModel& o : catalog.objects) {

@@ -3,6 +3,8 @@
 // the estimated graphs; prints one line per task and the success count.
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/help.hpp"
+#include "cli/data_dir.hpp"
 #include "execute/tray_tasks.hpp"
 #include "io/image_io.hpp"
 #include "model/tableware.hpp"
@@ -12,10 +14,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-
-#ifndef SRP_ROBOT_CONFIG
-#define SRP_ROBOT_CONFIG "data/robots/fetch_like.robot.json"
-#endif
 
 namespace srp::cli {
 
@@ -35,11 +33,11 @@ RgbImage strip(const std::vector<const execute::Observation*>& views) {
 }  // namespace
 
 int cmd_tray_demo(int argc, char** argv) {
-  Args args(argc, argv, 2);
-  args.allow_only({"out", "tasks", "robot", "seed"});
+  const Args args = parse_args(argc, argv, "tray-demo");
+  if (!args.positional().empty()) usage_fail("srp tray-demo takes no arguments, only options");
   const std::filesystem::path out = args.get("out", "srp-tray-demo");
   std::filesystem::create_directories(out);
-  const motion::RobotModel robot = motion::load_robot(args.get("robot", SRP_ROBOT_CONFIG));
+  const motion::RobotModel robot = motion::load_robot(args.has("robot") ? args.get("robot") : data_file("robots/fetch_like.robot.json", "--robot"));
   const Catalog catalog = make_tableware();
   std::vector<execute::TrayTask> tasks = execute::builtin_tray_tasks(catalog, robot, uint64_t(args.get_int("seed", 1)));
   const int limit = args.get_int("tasks", int(tasks.size()));

@@ -1,21 +1,29 @@
 #include "cli/detector_args.hpp"
 
 #include "cli/estimate_args.hpp"
+#include "cli/help.hpp"
 
 #include <chrono>
 #include <cstdio>
 
 namespace srp::cli {
 
-std::set<std::string> detector_option_names() {
-  return {"detector", "detector-cache", "detector-views", "detector-rolls", "detector-distances", "match-threshold",
-          "max-detections"};
+std::vector<OptionDoc> detector_option_docs() {
+  const LinemodOptions o;
+  const std::string distances = num(o.views.min_distance) + ":" + num(o.views.max_distance) + ":" + num(o.views.num_distances);
+  return {{"detector", "linemod", "none (--detections)", "detect with LINEMOD templates rendered from the catalog's meshes"},
+          {"detector-cache", "FILE", "none (built each run)", "load the templates from FILE, or build them and write FILE"},
+          {"detector-views", "V", num(o.views.view_points), "template viewpoints on the sphere"},
+          {"detector-rolls", "R", num(o.views.in_plane_steps), "in-plane rolls per viewpoint"},
+          {"detector-distances", "MIN:MAX:N", distances + " (metres, count)", "template camera distances"},
+          {"match-threshold", "P", num(o.match_threshold) + " %", "LINEMOD similarity threshold, percent (0..100]"},
+          {"max-detections", "K", num(o.max_detections), "detections kept per image"}};
 }
 
 bool wants_linemod(const Args& args) {
   if (!args.has("detector")) return false;
   if (args.get("detector") != "linemod")
-    fail(SRP_E_INVALID_ARG, "--detector must be linemod (the built-in detector), got '" + args.get("detector") + "'");
+    usage_fail("--detector must be linemod (the built-in detector), got '" + args.get("detector") + "'");
   return true;
 }
 
@@ -29,7 +37,7 @@ LinemodOptions linemod_options_from_args(const Args& args) {
     int n = 0;
     char tail = 0;
     if (std::sscanf(v.c_str(), "%lf:%lf:%d%c", &lo, &hi, &n, &tail) != 3)
-      fail(SRP_E_INVALID_ARG, "--detector-distances expects MIN:MAX:N (metres, count), got '" + v + "'");
+      usage_fail("--detector-distances expects MIN:MAX:N (metres, count), got '" + v + "'");
     o.views.min_distance = lo, o.views.max_distance = hi, o.views.num_distances = n;
   }
   o.match_threshold = args.get_double("match-threshold", o.match_threshold);

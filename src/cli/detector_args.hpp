@@ -14,7 +14,6 @@
 
 namespace srp::cli {
 
-std::set<std::string> detector_option_names();
 // True when --detector is given (it must say linemod).
 bool wants_linemod(const Args& args);
 LinemodOptions linemod_options_from_args(const Args& args);

@@ -1,5 +1,6 @@
 #include "cli/estimate_args.hpp"
 
+#include "cli/help.hpp"
 #include "cli/render_scene.hpp"
 
 #include <cstdio>
@@ -19,14 +20,14 @@ EstimateOptions estimate_options_from_args(const Args& args, PoseMode fallback_m
   if (args.has("config")) {
     const std::string c = args.get("config");
     if (c == "reference") o = reference_estimate_options();
-    else if (c != "default") fail(SRP_E_INVALID_ARG, "--config must be default or reference, got '" + c + "'");
+    else if (c != "default") usage_fail("--config must be default or reference, got '" + c + "'");
   }
   o.mode = fallback_mode;
   if (args.has("mode")) {
     const std::string m = args.get("mode");
     if (m == "6dof") o.mode = PoseMode::SixDof;
     else if (m == "3dof" || m == "upright") o.mode = PoseMode::ThreeDof;
-    else fail(SRP_E_INVALID_ARG, "--mode must be 6dof or 3dof, got '" + m + "'");
+    else usage_fail("--mode must be 6dof or 3dof, got '" + m + "'");
   }
   o.particles = args.get_int("particles", o.particles);
   o.iterations = args.get_int("iterations", o.iterations);
@@ -50,13 +51,30 @@ EstimateOptions estimate_options_from_args(const Args& args, PoseMode fallback_m
   return o;
 }
 
-std::set<std::string> estimate_option_names() {
-  return {"mode",     "particles",       "iterations", "seed",           "threads",        "budget",
-          "fine-particles", "roi-side", "coarse-roi-side", "coarse-lod", "coarse-fraction", "fine-lod",
-          "config", "renderer", "full-frame", "no-turn-check", "no-table-support", "min-box-span", "refine-sweeps"};
+std::vector<OptionDoc> estimate_option_docs(const std::string& mode_default) {
+  const EstimateOptions o;
+  auto n = [](double v) { return num(v); };
+  return {
+      {"mode", "6dof|3dof", mode_default, "pose space: full 6-DoF, or upright on the table (3-DoF: x, y, yaw)"},
+      {"particles", "P", n(o.particles), "particles per object filter"},
+      {"iterations", "I", n(o.iterations), "filter iterations per hypothesis, split over its objects"},
+      {"seed", "S", n(double(o.seed)), "random seed"},
+      {"threads", "T", n(o.threads) + " (all cores)", "worker threads"},
+      {"budget", "SECONDS", n(o.time_budget_s) + " s (no limit)", "time budget per frame; the best estimate so far when reached"},
+      {"config", "default|reference", "default", "start from this configuration (reference: the paper's), then the options"},
+      {"fine-particles", "P", n(o.fine_particles), "particles of the fine stage"},
+      {"roi-side", "PX", n(o.roi_side) + " px", "fine region-of-interest sampling (long side)"},
+      {"coarse-roi-side", "PX", n(o.coarse_roi_side) + " px", "coarse region-of-interest sampling (long side)"},
+      {"coarse-lod", "K", n(o.coarse_lod), "mesh level of detail of the coarse stage (0: full mesh)"},
+      {"coarse-fraction", "F", n(o.coarse_fraction), "fraction (0..1) of each object's iterations at the coarse level"},
+      {"fine-lod", "K", n(o.fine_lod), "mesh level of detail of the fine stage and of the fixed objects"},
+      {"renderer", "cpu|osmesa", "cpu", "renderer of the likelihood"},
+      {"full-frame", "", "off", "render the whole frame with every fixed object per particle (slow)"},
+      {"no-turn-check", "", "off", "skip the half-turn check of each pose"},
+      {"no-table-support", "", "off", "no table-support prior in the filter's cost"},
+      {"min-box-span", "F", n(o.min_box_span) + " (off)", "least fraction (0..1) of the detection box a pose's silhouette must reach"},
+      {"refine-sweeps", "N", n(o.refine_sweeps), "scene refinement sweeps over the objects (0: off)"}};
 }
-
-std::set<std::string> estimate_flag_names() { return {"full-frame", "no-turn-check", "no-table-support"}; }
 
 std::function<bool(double)> terminal_progress(const std::string& label) {
   if (!stderr_is_terminal()) return nullptr;

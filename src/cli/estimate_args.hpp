@@ -15,9 +15,7 @@ namespace srp::cli {
 EstimateOptions estimate_options_from_args(const Args& args, PoseMode fallback_mode = PoseMode::SixDof);
 // --config default|reference (reference_estimate_options, applied first), the search tuning flags
 // and --renderer cpu|osmesa, --full-frame.
-// The option names above, for Args::allow_only, and those of them that take no value (Args' flags).
-std::set<std::string> estimate_option_names();
-std::set<std::string> estimate_flag_names();
+// Their help: estimate_option_docs (cli/help.hpp).
 // A progress callback drawing "[#####.....]  50 %  label" on stderr when it is a terminal (and
 // doing nothing otherwise); it never cancels.
 std::function<bool(double)> terminal_progress(const std::string& label);

@@ -1,5 +1,7 @@
 #include "cli/render_scene.hpp"
 
+#include "cli/args.hpp"
+
 #include "core/error.hpp"
 #include "io/image_io.hpp"
 
@@ -13,7 +15,7 @@ namespace srp::cli {
 RenderBackend parse_backend(const std::string& name, const std::string& flag) {
   if (name == "cpu") return RenderBackend::Cpu;
   if (name == "osmesa") return RenderBackend::OSMesa;
-  fail(SRP_E_INVALID_ARG, flag + " must be cpu or osmesa, got '" + name + "'");
+  usage_fail(flag + " must be cpu or osmesa, got '" + name + "'");
 }
 
 RenderSummary render_scene_to_files(const Scene& scene, const Catalog& catalog, const RenderSceneOptions& options,

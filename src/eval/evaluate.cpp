@@ -99,6 +99,16 @@ std::string describe_symmetry(const ObjectModel& o) {
   return o.symmetries.empty() ? "none" : discrete;
 }
 
+// The targets file as image -> object id -> inst_count (empty without a file).
+using Targets = std::map<std::pair<int, int>, std::map<int, int>>;
+Targets read_targets(const std::string& path) {
+  Targets t;
+  if (path.empty()) return t;
+  for (const BopTarget& e : read_bop_targets(path)) t[{e.scene_id, e.im_id}][e.obj_id] += e.inst_count;
+  if (t.empty()) fail(SRP_E_FORMAT, path + ": no targets");
+  return t;
+}
+
 }  // namespace
 
 EvalReport evaluate(const std::string& dataset_dir, const std::string& results_csv, const EvalOptions& options) {
@@ -111,6 +121,8 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
   EvalReport report;
   report.symmetries = apply_symmetry_source(options, catalog);
   for (const ObjectModel& o : catalog.objects) report.object_symmetry[o.id] = describe_symmetry(o);
+  const Targets targets = read_targets(options.targets_file);
+  report.targets_source = targets.empty() ? "visible instances" : "file " + options.targets_file;
 
   // ---- the dataset's images ---------------------------------------------------------------------
   std::map<std::pair<int, int>, ImageData> images;
@@ -172,6 +184,14 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
   std::map<int, double> scene_times;
 
   for (const auto& [key, img] : images) {
+    const auto image_targets = targets.find(key);
+    if (!targets.empty() && image_targets == targets.end()) continue;  // not a target image: not scored
+    // With a targets file, the objects it lists are the targets and inst_count estimates of each are scored.
+    auto estimates_scored = [&](int obj_id, int n_gt) {
+      if (targets.empty()) return n_gt;
+      const auto it = image_targets->second.find(obj_id);
+      return it == image_targets->second.end() ? 0 : std::min(n_gt, it->second);
+    };
     ++report.images;
     const Camera cam = img.camera.camera;
     std::vector<InstanceEval> inst(img.gt.size());
@@ -199,7 +219,7 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
         const ObjectModel& model = *catalog.find(res.obj_id);
         int n_gt = 0;
         for (const auto& g : img.gt) n_gt += g.obj_id == res.obj_id;
-        if (used_per_obj[res.obj_id] >= n_gt) continue;  // more estimates than instances: ignored
+        if (used_per_obj[res.obj_id] >= estimates_scored(res.obj_id, n_gt)) continue;  // more estimates than instances: ignored
         if (!points.count(model.id)) {
           points[model.id] = model_points(model);
           symmetries[model.id] = symmetry_transforms(model);
@@ -241,7 +261,8 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
       }
     }
     for (auto& e : inst)
-      if (counts_as_visible(img.info[size_t(e.gt_index)], options.min_visib_fract)) report.instances.push_back(std::move(e));
+      if (counts_as_visible(img.info[size_t(e.gt_index)], options.min_visib_fract) && estimates_scored(e.obj_id, 1) > 0)
+        report.instances.push_back(std::move(e));
   }
 
   // ---- recalls ----------------------------------------------------------------------------------
@@ -286,6 +307,7 @@ std::string format_report(const EvalReport& r) {
   std::snprintf(buf, sizeof buf, "targets %d (visib >= 0.1), matched %d, estimates %d, images %d\n", r.targets,
                 r.matched, r.estimates, r.images);
   s += buf;
+  s += "targets from: " + r.targets_source + "\n";
   s += "symmetries: " + r.symmetries;
   if (r.symmetries != "annotated") {
     std::string sep = " — ";
@@ -325,6 +347,7 @@ nlohmann::json report_to_json(const EvalReport& r, bool per_instance) {
   json j;
   j["targets"] = r.targets, j["matched"] = r.matched, j["estimates"] = r.estimates, j["images"] = r.images;
   j["symmetries"] = r.symmetries;
+  j["targets_from"] = r.targets_source;
   json per_object = json::object();
   for (const auto& [id, what] : r.object_symmetry) per_object[std::to_string(id)] = what;
   j["object_symmetries"] = per_object;

@@ -35,6 +35,10 @@ struct EvalOptions {
   std::string symmetry_file;
   double symmetry_tolerance = 0.005;  // metres
   int render_threads = 0;    // 0 = all cores
+  // A BOP targets file (test_targets_bop19.json; io/bop.hpp BopTarget), or empty for none: only its
+  // images are scored, in each only the listed objects' visible instances are targets, and at most
+  // inst_count estimates of each object are matched. Images outside it may have CSV rows (ignored).
+  std::string targets_file;
 };
 
 struct InstanceEval {
@@ -58,6 +62,7 @@ struct EvalReport {
   double time_per_image_median = -1, time_per_image_mean = -1;  // seconds; -1 = no times
   double time_per_scene_median = -1;
   std::vector<InstanceEval> instances;
+  std::string targets_source = "visible instances";  // or "file PATH" (EvalOptions::targets_file)
   std::string symmetries = "annotated";  // "annotated" (models_info), "file PATH", "geometric (T mm)"
   std::map<int, std::string> object_symmetry;  // per object id: "none", "continuous", "discrete (N)"
 };

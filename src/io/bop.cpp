@@ -496,4 +496,29 @@ bool counts_as_visible(const BopGtInfo& info, double min_visib_fract) {
   return info.visib_fract_known ? info.visib_fract >= min_visib_fract : info.px_count_visib >= 100;
 }
 
+std::vector<BopTarget> read_bop_targets(const std::string& path) {
+  const json j = parse_json(path);
+  if (!j.is_array()) fail(SRP_E_FORMAT, path + ": expected a JSON array of targets, found " + j.type_name());
+  std::vector<BopTarget> out;
+  for (size_t i = 0; i < j.size(); ++i) {
+    const std::string ctx = path + ": target " + std::to_string(i);
+    if (!j[i].is_object()) fail(SRP_E_FORMAT, ctx + ": expected an object");
+    BopTarget t;
+    t.scene_id = integer(require(j[i], "scene_id", ctx), ctx + ".scene_id");
+    t.im_id = integer(require(j[i], "im_id", ctx), ctx + ".im_id");
+    t.obj_id = integer(require(j[i], "obj_id", ctx), ctx + ".obj_id");
+    t.inst_count = integer(require(j[i], "inst_count", ctx), ctx + ".inst_count");
+    if (t.inst_count < 1) fail(SRP_E_FORMAT, ctx + ".inst_count: must be >= 1");
+    out.push_back(t);
+  }
+  return out;
+}
+
+void write_bop_targets(const std::vector<BopTarget>& targets, const std::string& path) {
+  json j = json::array();
+  for (const BopTarget& t : targets)
+    j.push_back({{"im_id", t.im_id}, {"inst_count", t.inst_count}, {"obj_id", t.obj_id}, {"scene_id", t.scene_id}});
+  write_text(path, j.dump(1) + "\n");
+}
+
 }  // namespace srp

@@ -57,4 +57,13 @@ struct BopResult {
 std::vector<BopResult> read_results_csv(const std::string& path);
 void write_results_csv(const std::vector<BopResult>& results, const std::string& path);
 
+// One entry of a BOP targets file (test_targets_bop19.json: a JSON array of these objects): an
+// image and an object id in it with its number of target instances, which is also how many of
+// that object's estimates in the image are scored.
+struct BopTarget {
+  int scene_id = 0, im_id = 0, obj_id = 0, inst_count = 0;
+};
+std::vector<BopTarget> read_bop_targets(const std::string& path);
+void write_bop_targets(const std::vector<BopTarget>& targets, const std::string& path);
+
 }  // namespace srp

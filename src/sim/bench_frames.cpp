@@ -44,7 +44,26 @@ std::vector<srp::Detection> gt_box_detections(const std::vector<BopGt>& gt, cons
   return out;
 }
 
+// DATASET/test's scene folders in name order, the first max_scenes.
+std::vector<fs::path> scene_dirs(const std::string& dataset, const BenchFrameOptions& options) {
+  const fs::path test = fs::path(dataset) / "test";
+  if (!fs::is_directory(test)) fail(SRP_E_NOT_FOUND, test.string() + ": no such folder (a BOP dataset)");
+  std::vector<fs::path> scenes;
+  for (const auto& e : fs::directory_iterator(test))
+    if (e.is_directory()) scenes.push_back(e.path());
+  std::sort(scenes.begin(), scenes.end());
+  if (int(scenes.size()) > options.max_scenes) scenes.resize(size_t(std::max(0, options.max_scenes)));
+  return scenes;
+}
+
 }  // namespace
+
+int count_bench_frames(const std::string& dataset, const BenchFrameOptions& options) {
+  int n = 0;
+  for (const fs::path& dir : scene_dirs(dataset, options))
+    n += int(std::min<size_t>(read_scene_camera((dir / "scene_camera.json").string()).size(), size_t(std::max(0, options.max_images))));
+  return n;
+}
 
 bool dataset_is_upright(const std::string& dataset) {
   std::ifstream in(fs::path(dataset) / "dataset_info.json");
@@ -59,15 +78,7 @@ bool dataset_is_upright(const std::string& dataset) {
 
 void for_each_bench_frame(const std::string& dataset, const BenchFrameOptions& options,
                           const std::function<void(const BenchFrame&)>& visit) {
-  const fs::path test = fs::path(dataset) / "test";
-  if (!fs::is_directory(test)) fail(SRP_E_NOT_FOUND, test.string() + ": no such folder (a BOP dataset)");
-  std::vector<fs::path> scenes;
-  for (const auto& e : fs::directory_iterator(test))
-    if (e.is_directory()) scenes.push_back(e.path());
-  std::sort(scenes.begin(), scenes.end());
-  if (int(scenes.size()) > options.max_scenes) scenes.resize(size_t(std::max(0, options.max_scenes)));
-
-  for (const fs::path& dir : scenes) {
+  for (const fs::path& dir : scene_dirs(dataset, options)) {
     int scene_id = 0;
     try {
       scene_id = std::stoi(dir.filename().string());

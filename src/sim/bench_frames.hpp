@@ -44,6 +44,9 @@ struct BenchFrameOptions {
 // a 3-DoF set); false when it says otherwise or is missing or unreadable.
 bool dataset_is_upright(const std::string& dataset);
 
+// How many frames for_each_bench_frame visits (reads only the scene_camera.json files).
+int count_bench_frames(const std::string& dataset, const BenchFrameOptions& options);
+
 // Calls visit once per frame, in order. Throws srp::Error naming the file (no test/ folder, no
 // detections for a scene, malformed files); exceptions from visit propagate.
 void for_each_bench_frame(const std::string& dataset, const BenchFrameOptions& options,

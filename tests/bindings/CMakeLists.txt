@@ -3,13 +3,18 @@
 #   install_consumer   cmake --install into a scratch prefix + a separate C consumer (CMake, pkg-config)
 #   python_bindings    the pytest suite of bindings/python on this build's libsrp.so (skips without
 #                      numpy/pytest)
-#   python_pip_install pip install of bindings/python into a venv, offline; library found in its prefix
-#   rust_bindings      cargo test --offline + the example, target dir inside this build folder
+#   python_wheel       the libsrp wheel (libsrp.so bundled) built offline, installed into a fresh venv,
+#                      the pytest suite run there
+#   rust_bindings      Debian's cargo/rustc 1.63: cargo test --offline + the example on a copy of the
+#                      crates outside the tree, against an installed prefix found through pkg-config
 # The ones that load libsrp.so from an uninstrumented program (Python, cargo, the consumer) are not
 # registered in sanitizer builds: the sanitized libsrp.so expects the runtime in the executable.
 find_program(SRP_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(SRP_PYTHON3 NAMES python3)
-find_program(SRP_CARGO NAMES cargo HINTS $ENV{HOME}/.cargo/bin $ENV{CARGO_HOME}/bin)
+# Debian's toolchain (scripts/install-deps.sh: cargo), whatever else is on PATH (a rustup toolchain
+# would not show whether the crates build with the rust-version they state).
+find_program(SRP_CARGO NAMES cargo PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(SRP_RUSTC NAMES rustc PATHS /usr/bin NO_DEFAULT_PATH)
 set(work ${CMAKE_BINARY_DIR}/test-work)
 
 if(SRP_PYTHON3)
@@ -27,18 +32,22 @@ if(NOT (SRP_SANITIZE OR SRP_TSAN OR SRP_FUZZ))
     add_test(NAME python_bindings
       COMMAND ${SRP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/run_python.py pytest $<TARGET_FILE:srp>
               ${CMAKE_SOURCE_DIR} ${work}/python_bindings)
-    add_test(NAME python_pip_install
-      COMMAND ${SRP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/run_python.py pip $<TARGET_FILE:srp>
-              ${CMAKE_SOURCE_DIR} ${work}/python_pip_install)
-    set_tests_properties(python_bindings python_pip_install PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+    add_test(NAME python_wheel
+      COMMAND ${SRP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/run_python.py wheel $<TARGET_FILE:srp>
+              ${CMAKE_SOURCE_DIR} ${work}/python_wheel)
+    set_tests_properties(python_bindings python_wheel PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
   endif()
 
-  if(SRP_CARGO)
+  if(SRP_CARGO AND SRP_RUSTC)
     add_test(NAME rust_bindings
-      COMMAND ${CMAKE_COMMAND} -DCARGO=${SRP_CARGO} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
-              -DLIB_DIR=$<TARGET_FILE_DIR:srp> -DTARGET_DIR=${CMAKE_BINARY_DIR}/rust-target
-              -DWORK=${work}/rust_bindings -DC_COMPILER=${CMAKE_C_COMPILER}
-              -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cargo.cmake)
+      COMMAND ${CMAKE_COMMAND} -DCARGO=${SRP_CARGO} -DRUSTC=${SRP_RUSTC} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+              -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+              -DTARGET_DIR=${CMAKE_BINARY_DIR}/rust-target -DWORK=${work}/rust_bindings
+              -DC_COMPILER=${CMAKE_C_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cargo.cmake)
     set_tests_properties(rust_bindings PROPERTIES TIMEOUT 900)
+  else()
+    add_test(NAME rust_bindings COMMAND ${CMAKE_COMMAND} -E echo
+             "Debian's cargo and rustc (/usr/bin) are missing: scripts/install-deps.sh installs them")
+    set_tests_properties(rust_bindings PROPERTIES WILL_FAIL ON)
   endif()
 endif()

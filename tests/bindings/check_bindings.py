@@ -304,12 +304,13 @@ def coverage(lang, h, files):
 
 
 def versions(h):
-    """setup.py's and the Cargo workspace's package versions against SRP_VERSION_*."""
+    """pyproject.toml's and the two crates' package versions against SRP_VERSION_*."""
     want = "%d.%d.%d" % (h.constants["SRP_VERSION_MAJOR"], h.constants["SRP_VERSION_MINOR"],
                          h.constants["SRP_VERSION_PATCH"])
     errs = []
-    for path, pattern in ((ROOT / "bindings/python/setup.py", r'version="([^"]+)"'),
-                          (ROOT / "bindings/rust/Cargo.toml", r'(?m)^version = "([^"]+)"')):
+    for path, pattern in ((ROOT / "bindings/python/pyproject.toml", r'(?m)^version = "([^"]+)"'),
+                          (ROOT / "bindings/rust/srp-sys/Cargo.toml", r'(?m)^version = "([^"]+)"'),
+                          (ROOT / "bindings/rust/srp/Cargo.toml", r'(?m)^version = "([^"]+)"')):
         m = re.search(pattern, path.read_text())
         if not m or m.group(1) != want:
             errs.append("%s: package version %s, the header says %s"

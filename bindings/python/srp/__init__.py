@@ -11,7 +11,10 @@ Poses are float64 arrays [px, py, pz, qw, qx, qy, qz] (metres; quaternion w firs
 arrays. libsrp.so is found through SRP_LIBRARY, next to this package, the install prefix, or the
 system loader (srp._lib).
 """
+from __future__ import annotations
+
 import ctypes
+from typing import Callable, Optional
 
 from . import _ffi
 from ._ffi import srp_intrinsics as Intrinsics
@@ -47,27 +50,27 @@ __all__ = sorted(_constants) + [
 __version__ = "%d.%d.%d" % (_ffi.SRP_VERSION_MAJOR, _ffi.SRP_VERSION_MINOR, _ffi.SRP_VERSION_PATCH)
 
 
-def version():
+def version() -> int:
     """srp_version: the runtime version as major * 10000 + minor * 100 + patch."""
     return _lib().srp_version()
 
 
-def version_string():
+def version_string() -> str:
     """srp_version_string: "MAJOR.MINOR.PATCH"."""
     return _lib().srp_version_string().decode()
 
 
-def status_str(status):
+def status_str(status: int) -> str:
     """srp_status_str: the name of a status, e.g. "SRP_E_IO: input/output error"."""
     return _lib().srp_status_str(int(status)).decode()
 
 
-def last_error():
+def last_error() -> str:
     """srp_last_error: the calling thread's last failure message ("" if none)."""
     return _lib().srp_last_error().decode("utf-8", "replace")
 
 
-def clear_error():
+def clear_error() -> None:
     """srp_clear_error."""
     _lib().srp_clear_error()
 
@@ -77,7 +80,7 @@ def clear_error():
 _log_fns = []
 
 
-def set_log_callback(fn, min_level=_ffi.SRP_LOG_INFO):
+def set_log_callback(fn: Optional[Callable[[int, str], None]], min_level: int = _ffi.SRP_LOG_INFO) -> None:
     """srp_set_log_callback: fn(level, message) receives libsrp's log messages at or above
     min_level, possibly from several threads at once; None clears it. An exception raised by fn
     is caught (it must not cross into C) and reported through the `logging` module."""

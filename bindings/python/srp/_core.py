@@ -4,12 +4,16 @@ import collections
 import ctypes
 import keyword
 import os
+from typing import Union
 
 import numpy as np
 
 from . import _ffi
 from ._errors import ClosedError, InvalidArgError, error_for
 from ._lib import lib
+
+# A filesystem path argument: str, bytes or os.PathLike (pathlib.Path).
+PathLike = Union[str, bytes, "os.PathLike[str]"]
 
 
 def check(status):

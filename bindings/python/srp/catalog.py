@@ -1,11 +1,15 @@
 """Object catalogs and depth rendering: srp_catalog_*, srp_tableware_write, srp_render."""
+from __future__ import annotations
+
 import ctypes
+from typing import Any, List, Optional, Sequence, Tuple
 
 import numpy as np
 
 from . import _ffi
 from ._core import (Handle, Options, bad, check, get_count, handle_arg, intrinsics_in, out_array, path_arg,
                     pose_in, pose_out, sized, to_record)
+from ._core import PathLike
 from ._lib import lib
 
 
@@ -27,7 +31,7 @@ class Catalog(Handle):
     _destroy = "srp_catalog_destroy"
 
     @classmethod
-    def load(cls, path, options=None):
+    def load(cls, path: PathLike, options: Optional[CatalogOptions] = None) -> Catalog:
         """srp_catalog_load: a catalog JSON file or a BOP models folder. options: CatalogOptions."""
         if options is not None and not isinstance(options, CatalogOptions):
             raise bad("Catalog.load: options must be srp.CatalogOptions")
@@ -35,42 +39,42 @@ class Catalog(Handle):
         check(lib().srp_catalog_load(path_arg(path), options, ctypes.byref(out)))
         return cls._adopt(out)
 
-    def count(self):
+    def count(self) -> int:
         """srp_catalog_count: number of objects."""
         return get_count(lib().srp_catalog_count, self._handle)
 
     __len__ = count
 
-    def find(self, object_id):
+    def find(self, object_id: int) -> int:
         """srp_catalog_find: index of the object with this id (NotFoundError otherwise)."""
         index = ctypes.c_int32(-1)
         check(lib().srp_catalog_find(self._handle, int(object_id), ctypes.byref(index)))
         return index.value
 
-    def object_info(self, index):
+    def object_info(self, index: int) -> tuple:
         """srp_catalog_object_info as an ObjectInfo record (strings copied)."""
         info = sized(_ffi.srp_object_info)
         check(lib().srp_catalog_object_info(self._handle, int(index), ctypes.byref(info)))
         return to_record(info, "ObjectInfo")
 
-    def objects(self):
+    def objects(self) -> List[tuple]:
         """object_info(i) for every index."""
         return [self.object_info(i) for i in range(self.count())]
 
-    def grasp(self, index, grasp_index):
+    def grasp(self, index: int, grasp_index: int) -> tuple:
         """srp_catalog_grasp: object_from_gripper as [px, py, pz, qw, qx, qy, qz]."""
         pose = _ffi.srp_pose()
         check(lib().srp_catalog_grasp(self._handle, int(index), int(grasp_index), ctypes.byref(pose)))
         return pose_out(pose)
 
-    def symmetry(self, index, symmetry_index):
+    def symmetry(self, index: int, symmetry_index: int) -> np.ndarray:
         """srp_catalog_symmetry: a discrete symmetry (object_from_object) as a 7-array pose."""
         pose = _ffi.srp_pose()
         check(lib().srp_catalog_symmetry(self._handle, int(index), int(symmetry_index), ctypes.byref(pose)))
         return pose_out(pose)
 
 
-def tableware_write(directory, load=True):
+def tableware_write(directory: PathLike, load: bool = True) -> Optional[Catalog]:
     """srp_tableware_write: writes the built-in tableware (PLY + catalog.json) into directory.
     Returns the loaded Catalog when load is true, else None."""
     if not load:
@@ -108,8 +112,11 @@ def _describe(a):
     return type(a).__name__
 
 
-def render(catalog, intrinsics, placements, options=None, *, depth=True, labels=True,
-           background_depth=None, background_labels=None, out_depth=None, out_labels=None):
+def render(catalog: Catalog, intrinsics: Any, placements: Sequence[Tuple[int, Any]],
+           options: Optional[RenderOptions] = None, *, depth: bool = True, labels: bool = True,
+           background_depth: Optional[np.ndarray] = None, background_labels: Optional[np.ndarray] = None,
+           out_depth: Optional[np.ndarray] = None, out_labels: Optional[np.ndarray] = None
+           ) -> Tuple[Optional[np.ndarray], Optional[np.ndarray]]:
     """srp_render: draws placements [(object_id, camera_from_object pose), ...].
 
     Returns (depth, labels): float32 metres (0 = nothing) and int32 placement indices (-1 =

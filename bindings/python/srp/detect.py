@@ -1,9 +1,13 @@
 """The built-in LINEMOD detector: srp_detector_* and srp_detect (its detections feed estimate())."""
+from __future__ import annotations
+
 import ctypes
+from typing import Any, Callable, List, Optional
 
 from . import _ffi
 from ._core import (Handle, Options, bad, check, check_progress, handle_arg, intrinsics_in, path_arg,
                     progress_options, sized, to_record)
+from ._core import PathLike
 from ._lib import lib
 from .catalog import Catalog
 from .scene import Detection, Frame
@@ -24,7 +28,8 @@ class Detector(Handle):
     _destroy = "srp_detector_destroy"
 
     @classmethod
-    def create_linemod(cls, catalog, intrinsics, options=None, cache_path=None, progress=None):
+    def create_linemod(cls, catalog: Catalog, intrinsics: Any, options: Optional[DetectorOptions] = None,
+                       cache_path: Optional[PathLike] = None, progress: Optional[Callable[[float], Any]] = None) -> Detector:
         """srp_detector_create_linemod: builds the templates for this camera, or loads them from
         cache_path (written there when the file does not exist). progress: optional
         callable(fraction) -> truthy to cancel; an exception in it cancels and is re-raised."""
@@ -41,7 +46,7 @@ class Detector(Handle):
         check_progress(status, errors, out, lib().srp_detector_destroy)
         return cls._adopt(out)
 
-    def info(self):
+    def info(self) -> tuple:
         """srp_detector_get_info as a DetectorInfo record."""
         info = sized(_ffi.srp_detector_info)
         check(lib().srp_detector_get_info(self._handle, ctypes.byref(info)))
@@ -55,7 +60,7 @@ class Detections(Handle):
     _ctype = _ffi.srp_detections
     _destroy = "srp_detections_destroy"
 
-    def get(self):
+    def get(self) -> List[Detection]:
         """srp_detections_get as a list of srp.Detection."""
         arr = ctypes.POINTER(_ffi.srp_detection)()
         n = ctypes.c_size_t()
@@ -75,7 +80,7 @@ class Detections(Handle):
         return iter(self.get())
 
 
-def detect(detector, catalog, frame):
+def detect(detector: Detector, catalog: Catalog, frame: Frame) -> Detections:
     """srp_detect: the catalog's objects found in frame (colour + depth, or depth alone when the
     frame has no colour) by a detector made for this catalog."""
     det = handle_arg(detector, Detector, "detect: detector")

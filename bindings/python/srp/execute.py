@@ -1,6 +1,9 @@
 """Execution: srp_execute with a Python controller or the simulated robot (srp_sim_robot_*), and
 the execution report (srp_execution_report_*)."""
+from __future__ import annotations
+
 import ctypes
+from typing import Any, Callable, List, Optional
 
 import numpy as np
 
@@ -40,10 +43,10 @@ class Controller:
     A callback that raises cancels the execution; srp.execute re-raises the exception once the
     library has returned."""
 
-    def execute_trajectory(self, times, positions, velocities):
+    def execute_trajectory(self, times: np.ndarray, positions: np.ndarray, velocities: np.ndarray) -> Any:
         raise NotImplementedError
 
-    def set_gripper(self, opening, close):
+    def set_gripper(self, opening: float, close: bool) -> Any:
         raise NotImplementedError
 
 
@@ -53,19 +56,19 @@ class ExecutionReport(Handle):
     _ctype = _ffi.srp_execution_report
     _destroy = "srp_execution_report_destroy"
 
-    def summary(self):
+    def summary(self) -> tuple:
         """srp_execution_report_summary as an ExecutionSummary record."""
         s = sized(_ffi.srp_execution_summary)
         check(lib().srp_execution_report_summary(self._handle, ctypes.byref(s)))
         return to_record(s, "ExecutionSummary")
 
-    def step(self, index):
+    def step(self, index: int) -> tuple:
         """srp_execution_report_step as an ExecutionStep record."""
         s = sized(_ffi.srp_execution_step)
         check(lib().srp_execution_report_step(self._handle, int(index), ctypes.byref(s)))
         return to_record(s, "ExecutionStep")
 
-    def steps(self):
+    def steps(self) -> List[tuple]:
         return [self.step(i) for i in range(self.summary().num_steps)]
 
     def scene(self):
@@ -83,7 +86,7 @@ class SimRobot(Handle):
     _destroy = "srp_sim_robot_destroy"
 
     @classmethod
-    def create(cls, catalog, robot, truth, options=None):
+    def create(cls, catalog: Catalog, robot: Robot, truth: Scene, options: Optional[SimOptions] = None) -> SimRobot:
         """srp_sim_robot_create. truth: a Scene with a table frame; options: SimOptions."""
         if options is not None and not isinstance(options, SimOptions):
             raise bad("SimRobot.create: options must be srp.SimOptions")
@@ -96,7 +99,7 @@ class SimRobot(Handle):
         sim._keep = (catalog, robot)
         return sim
 
-    def controller(self):
+    def controller(self) -> Controller:
         """srp_sim_robot_controller: the raw srp_controller driving this simulator."""
         c = _ffi.srp_controller()
         lib().srp_controller_init(ctypes.byref(c))
@@ -194,7 +197,8 @@ class _Trampolines:
         return self._guard(f, 1)
 
 
-def execute(catalog, robot, plan, controller, options=None, report=None):
+def execute(catalog: Catalog, robot: Robot, plan: TaskPlan, controller: Controller,
+            options: Optional[ExecuteOptions] = None, report: Optional[Callable[[tuple], Any]] = None) -> ExecutionReport:
     """srp_execute: runs plan (made with PlanOptions.robot = robot) through controller -- a
     Controller subclass, a SimRobot, or a raw srp_controller struct. report: optional callable(step)
     -> truthy to cancel (replaces the controller's own report). Returns an ExecutionReport."""

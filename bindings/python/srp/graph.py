@@ -1,5 +1,8 @@
 """Scene graphs: srp_scene_graph_*."""
+from __future__ import annotations
+
 import ctypes
+from typing import List, Optional, Sequence, Tuple
 
 from . import _ffi
 from ._core import (Handle, Options, bad, check, get_count, get_string, handle_arg, int_pairs, sized,
@@ -23,7 +26,7 @@ class SceneGraphOptions(Options, _ffi.srp_scene_graph_options):
         else:
             Options._set(self, name, value)
 
-    def set_near_pairs(self, pairs):
+    def set_near_pairs(self, pairs: Sequence[Tuple[int, int]]) -> None:
         """Pairs that are always near: [(parent_id, child_id), ...] or None."""
         arr, n = int_pairs(pairs, "SceneGraphOptions.near_pairs")
         self._near = arr
@@ -38,7 +41,7 @@ class SceneGraph(Handle):
     _destroy = "srp_scene_graph_destroy"
 
     @classmethod
-    def build(cls, catalog, scene, options=None):
+    def build(cls, catalog: Catalog, scene: Scene, options: Optional[SceneGraphOptions] = None) -> SceneGraph:
         """srp_scene_graph_build. options: SceneGraphOptions or None."""
         if options is not None and not isinstance(options, SceneGraphOptions):
             raise bad("SceneGraph.build: options must be srp.SceneGraphOptions")
@@ -48,36 +51,36 @@ class SceneGraph(Handle):
         check(lib().srp_scene_graph_build(cat, sc, options, ctypes.byref(out)))
         return cls._adopt(out)
 
-    def node_count(self):
+    def node_count(self) -> int:
         """srp_scene_graph_node_count."""
         return get_count(lib().srp_scene_graph_node_count, self._handle)
 
-    def node(self, index):
+    def node(self, index: int) -> tuple:
         """srp_scene_graph_node as a GraphNode record (node 0 is the table)."""
         n = sized(_ffi.srp_graph_node)
         check(lib().srp_scene_graph_node(self._handle, int(index), ctypes.byref(n)))
         return to_record(n, "GraphNode")
 
-    def edge_count(self):
+    def edge_count(self) -> int:
         """srp_scene_graph_edge_count."""
         return get_count(lib().srp_scene_graph_edge_count, self._handle)
 
-    def edge(self, index):
+    def edge(self, index: int) -> tuple:
         """srp_scene_graph_edge as a GraphEdge record (relation, from_, to, contact_distance)."""
         e = sized(_ffi.srp_graph_edge)
         check(lib().srp_scene_graph_edge(self._handle, int(index), ctypes.byref(e)))
         return to_record(e, "GraphEdge")
 
-    def nodes(self):
+    def nodes(self) -> List[tuple]:
         return [self.node(i) for i in range(self.node_count())]
 
-    def edges(self):
+    def edges(self) -> List[tuple]:
         return [self.edge(i) for i in range(self.edge_count())]
 
-    def to_json(self):
+    def to_json(self) -> str:
         """srp_scene_graph_to_json."""
         return get_string(lib().srp_scene_graph_to_json, self._handle)
 
-    def to_dot(self):
+    def to_dot(self) -> str:
         """srp_scene_graph_to_dot (Graphviz)."""
         return get_string(lib().srp_scene_graph_to_dot, self._handle)

@@ -1,15 +1,19 @@
 """PDDL domains (srp_domain_*) and task planning (srp_plan, srp_task_plan_*)."""
+from __future__ import annotations
+
 import ctypes
+from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
 from . import _ffi
 from ._core import (Handle, Options, bad, check, get_count, get_string, handle_arg, int_pairs,
                     path_arg, sized, text, to_record)
+from ._core import PathLike
 from .catalog import Catalog
 from .robot import Robot
 from .scene import Scene
-from .graph import SceneGraphOptions
+from .graph import SceneGraph, SceneGraphOptions
 from ._lib import lib
 
 
@@ -20,20 +24,20 @@ class Domain(Handle):
     _destroy = "srp_domain_destroy"
 
     @classmethod
-    def load(cls, path):
+    def load(cls, path: PathLike) -> Domain:
         """srp_domain_load: a user PDDL domain file."""
         out = cls._out()
         check(lib().srp_domain_load(path_arg(path), ctypes.byref(out)))
         return cls._adopt(out)
 
     @classmethod
-    def default(cls):
+    def default(cls) -> Domain:
         """srp_domain_default: the built-in pick-and-place domain."""
         out = cls._out()
         check(lib().srp_domain_default(ctypes.byref(out)))
         return cls._adopt(out)
 
-    def to_pddl(self):
+    def to_pddl(self) -> str:
         """srp_domain_to_pddl."""
         return get_string(lib().srp_domain_to_pddl, self._handle)
 
@@ -59,7 +63,7 @@ class PlanOptions(Options, _ffi.srp_plan_options):
         else:
             Options._set(self, name, value)
 
-    def set_graph(self, graph):
+    def set_graph(self, graph: Optional[SceneGraph]) -> None:
         """Scene graph options for both scenes (SceneGraphOptions) or None for the defaults."""
         if graph is not None and not isinstance(graph, SceneGraphOptions):
             raise bad("PlanOptions.graph must be srp.SceneGraphOptions")
@@ -67,14 +71,14 @@ class PlanOptions(Options, _ffi.srp_plan_options):
         self.graph = None if graph is None else ctypes.cast(
             ctypes.pointer(graph), ctypes.POINTER(_ffi.srp_scene_graph_options))
 
-    def set_robot(self, robot):
+    def set_robot(self, robot: Optional[Robot]) -> None:
         """The robot whose motions the plan gets (srp.Robot), or None for a task plan only."""
         if robot is not None and not isinstance(robot, Robot):
             raise bad("PlanOptions.robot must be srp.Robot")
         self._robot = robot
         self.robot = None if robot is None else robot._handle
 
-    def set_goal_near_pairs(self, pairs):
+    def set_goal_near_pairs(self, pairs: Sequence[Tuple[int, int]]) -> None:
         """The goal's declared near pairs [(parent_id, child_id), ...] or None."""
         arr, n = int_pairs(pairs, "PlanOptions.goal_near_pairs")
         self._pairs = arr
@@ -88,22 +92,22 @@ class TaskPlan(Handle):
     _ctype = _ffi.srp_task_plan
     _destroy = "srp_task_plan_destroy"
 
-    def action_count(self):
+    def action_count(self) -> int:
         """srp_task_plan_action_count."""
         return get_count(lib().srp_task_plan_action_count, self._handle)
 
     __len__ = action_count
 
-    def action(self, index):
+    def action(self, index: int) -> tuple:
         """srp_task_plan_action as a PlanAction record (object indices into the initial scene)."""
         a = sized(_ffi.srp_plan_action)
         check(lib().srp_task_plan_action(self._handle, int(index), ctypes.byref(a)))
         return to_record(a, "PlanAction")
 
-    def actions(self):
+    def actions(self) -> List[tuple]:
         return [self.action(i) for i in range(self.action_count())]
 
-    def action_arg(self, index, arg_index):
+    def action_arg(self, index: int, arg_index: int) -> str:
         """srp_task_plan_action_arg: (PDDL object name, catalog id or -1)."""
         name = ctypes.c_char_p()
         object_id = ctypes.c_int32(-1)
@@ -111,34 +115,34 @@ class TaskPlan(Handle):
                                              ctypes.byref(object_id)))
         return text(name.value), object_id.value
 
-    def stats(self):
+    def stats(self) -> tuple:
         """srp_task_plan_stats as a PlanStats record."""
         s = sized(_ffi.srp_plan_stats)
         check(lib().srp_task_plan_stats(self._handle, ctypes.byref(s)))
         return to_record(s, "PlanStats")
 
-    def problem_pddl(self):
+    def problem_pddl(self) -> str:
         """srp_task_plan_problem_pddl."""
         return get_string(lib().srp_task_plan_problem_pddl, self._handle)
 
-    def write_pddl(self, directory):
+    def write_pddl(self, directory: PathLike) -> None:
         """srp_task_plan_write_pddl: domain.pddl and problem.pddl into directory."""
         check(lib().srp_task_plan_write_pddl(self._handle, path_arg(directory)))
 
     # ---- motion of a plan made with a robot (PlanOptions.robot) ----
-    def motion(self, action):
+    def motion(self, action: int) -> tuple:
         """srp_task_plan_motion as an ActionMotion record (NotFoundError without a robot)."""
         m = sized(_ffi.srp_action_motion)
         check(lib().srp_task_plan_motion(self._handle, int(action), ctypes.byref(m)))
         return to_record(m, "ActionMotion")
 
-    def segment(self, action, segment):
+    def segment(self, action: int, segment: int) -> tuple:
         """srp_task_plan_segment as a MotionSegment record; action -1 = the return home."""
         s = sized(_ffi.srp_motion_segment)
         check(lib().srp_task_plan_segment(self._handle, int(action), int(segment), ctypes.byref(s)))
         return to_record(s, "MotionSegment")
 
-    def segment_points(self, action, segment):
+    def segment_points(self, action: int, segment: int) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
         """srp_task_plan_segment_points: (times (n,), positions (n, dof), velocities (n, dof)),
         float64, seconds and joint units."""
         info = self.segment(action, segment)
@@ -151,14 +155,15 @@ class TaskPlan(Handle):
                                                  vel.ctypes.data_as(dp), info.num_points))
         return times, pos, vel
 
-    def replans(self):
+    def replans(self) -> int:
         """srp_task_plan_replans: task-level replans the motion needed."""
         n = ctypes.c_int32(0)
         check(lib().srp_task_plan_replans(self._handle, ctypes.byref(n)))
         return n.value
 
 
-def plan(catalog, initial, goal, domain=None, options=None):
+def plan(catalog: Catalog, initial: Scene, goal: Scene, domain: Optional[Domain] = None,
+         options: Optional[PlanOptions] = None) -> TaskPlan:
     """srp_plan: a TaskPlan from the initial Scene to the relations of the goal Scene. domain: a
     Domain or None (built-in); options: PlanOptions or None."""
     if options is not None and not isinstance(options, PlanOptions):

@@ -1,6 +1,9 @@
 """Scenes (srp_scene_*), RGB-D frames (srp_frame_*) and perception (srp_estimate)."""
+from __future__ import annotations
+
 import collections
 import ctypes
+from typing import Any, Callable, List, Optional, Sequence
 
 import numpy as np
 
@@ -8,6 +11,7 @@ from . import _ffi
 from ._core import (Handle, Options, bad, check, check_progress, get_count, get_string, handle_arg,
                     image_in, intrinsics_in, path_arg, pose_in, pose_out, progress_options, sized,
                     to_record)
+from ._core import PathLike
 from ._lib import lib
 from .catalog import Catalog
 
@@ -23,7 +27,7 @@ class Scene(Handle):
     _destroy = "srp_scene_destroy"
 
     @classmethod
-    def create(cls, objects, intrinsics=None, camera_from_table=None):
+    def create(cls, objects: Sequence[Any], intrinsics: Any = None, camera_from_table: Any = None) -> Scene:
         """srp_scene_create from [(object_id, pose) or (object_id, pose, score), ...]; poses are
         camera_from_object 7-arrays. intrinsics and camera_from_table may be None (unknown)."""
         items = list(objects)
@@ -42,55 +46,55 @@ class Scene(Handle):
         return cls._adopt(out)
 
     @classmethod
-    def load_json(cls, path):
+    def load_json(cls, path: PathLike) -> Scene:
         """srp_scene_load_json: reads a scene JSON file."""
         out = cls._out()
         check(lib().srp_scene_load_json(path_arg(path), ctypes.byref(out)))
         return cls._adopt(out)
 
-    def count(self):
+    def count(self) -> int:
         """srp_scene_count."""
         return get_count(lib().srp_scene_count, self._handle)
 
     __len__ = count
 
-    def get(self, index):
+    def get(self, index: int) -> ObjectPose:
         """srp_scene_get as an ObjectPose."""
         o = _ffi.srp_object_pose()
         check(lib().srp_scene_get(self._handle, int(index), ctypes.byref(o)))
         return ObjectPose(o.object_id, pose_out(o.camera_from_object), o.score)
 
-    def objects(self):
+    def objects(self) -> List[ObjectPose]:
         """get(i) for every index."""
         return [self.get(i) for i in range(self.count())]
 
-    def camera_from_table(self):
+    def camera_from_table(self) -> Optional[np.ndarray]:
         """srp_scene_camera_from_table (NotFoundError when the scene has none)."""
         pose = _ffi.srp_pose()
         check(lib().srp_scene_camera_from_table(self._handle, ctypes.byref(pose)))
         return pose_out(pose)
 
-    def intrinsics(self):
+    def intrinsics(self) -> Optional[_ffi.srp_intrinsics]:
         """srp_scene_intrinsics as an srp.Intrinsics (zeros when unknown)."""
         k = _ffi.srp_intrinsics()
         check(lib().srp_scene_intrinsics(self._handle, ctypes.byref(k)))
         return k
 
-    def to_json(self):
+    def to_json(self) -> str:
         """srp_scene_to_json: the scene as JSON text."""
         return get_string(lib().srp_scene_to_json, self._handle)
 
-    def save_json(self, path):
+    def save_json(self, path: PathLike) -> None:
         """srp_scene_save_json."""
         check(lib().srp_scene_save_json(self._handle, path_arg(path)))
 
-    def estimate_info(self):
+    def estimate_info(self) -> tuple:
         """srp_scene_estimate_info as an EstimateInfo record (NotFoundError if not estimated)."""
         info = sized(_ffi.srp_estimate_info)
         check(lib().srp_scene_estimate_info(self._handle, ctypes.byref(info)))
         return to_record(info, "EstimateInfo")
 
-    def hypothesis_log_likelihood(self, index):
+    def hypothesis_log_likelihood(self, index: int) -> float:
         """srp_scene_hypothesis_log_likelihood."""
         v = ctypes.c_double()
         check(lib().srp_scene_hypothesis_log_likelihood(self._handle, int(index), ctypes.byref(v)))
@@ -132,7 +136,7 @@ class Frame:
         """The underlying srp_frame (points into this object's arrays)."""
         return self._frame
 
-    def validate(self):
+    def validate(self) -> None:
         """srp_frame_validate: raises InvalidArgError naming the field."""
         check(lib().srp_frame_validate(ctypes.byref(self._frame)))
 
@@ -187,7 +191,8 @@ class EstimateOptions(Options, _ffi.srp_estimate_options):
     _init = "srp_estimate_options_init"
 
 
-def estimate(catalog, frame, detections, num_objects, options=None, progress=None):
+def estimate(catalog: Catalog, frame: Frame, detections: Sequence[Detection], num_objects: int,
+             options: Optional[EstimateOptions] = None, progress: Optional[Callable[[float], Any]] = None) -> Scene:
     """srp_estimate (DIGEST): a Scene of num_objects objects found in frame from detections.
 
     progress: optional callable(fraction) -> truthy to cancel (CancelledError). An exception raised

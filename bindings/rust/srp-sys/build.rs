@@ -4,6 +4,8 @@
 //! else the linker's default paths. The folder is passed on to dependents as DEP_SRP_LIB_DIR and as
 //! an rpath for this package's tests.
 //!
+//! Data: libsrp's data folder is passed on as DEP_SRP_DATA_DIR (for srp's tests and examples).
+//!
 //! Layout tests: the struct names and fields of srp/srp.h and the sub-headers it includes are read
 //! from SRP_INCLUDE_DIR when set, else the repository's include/ when this crate sits in it, else
 //! `pkg-config srp`'s includedir; a C program printing their sizeof/alignof/offsetof is compiled
@@ -17,9 +19,11 @@ use std::process::Command;
 fn main() {
     println!("cargo:rerun-if-env-changed=SRP_LIB_DIR");
     println!("cargo:rerun-if-env-changed=SRP_INCLUDE_DIR");
+    println!("cargo:rerun-if-env-changed=SRP_DATA_DIR");
     println!("cargo:rerun-if-env-changed=CC");
     println!("cargo:rerun-if-env-changed=PKG_CONFIG_PATH");
     link();
+    data_dir();
     let out = PathBuf::from(env::var("OUT_DIR").unwrap());
     let tests = match layout_tests(&out) {
         Ok(t) => t,
@@ -38,16 +42,32 @@ fn pkg_config_variable(name: &str) -> Option<String> {
     (o.status.success() && !s.is_empty()).then(|| s)
 }
 
-/// SRP_INCLUDE_DIR, else the repository's include/ when this crate sits in it, else pkg-config's.
+/// The variable `var` when set, else the repository's folder `repo` when this crate sits in it and
+/// it holds `probe`, else `installed` of pkg-config's `variable` (None when it has none either).
+fn locate(var: &str, repo: &str, probe: &str, variable: &str, installed: &str) -> Option<PathBuf> {
+    if let Some(d) = env::var_os(var).filter(|d| !d.is_empty()) {
+        return Some(PathBuf::from(d));
+    }
+    let in_repo = PathBuf::from(env::var("CARGO_MANIFEST_DIR").unwrap()).join("../../..").join(repo);
+    if in_repo.join(probe).is_file() {
+        return Some(in_repo);
+    }
+    pkg_config_variable(variable).map(|d| PathBuf::from(d).join(installed))
+}
+
+/// SRP_INCLUDE_DIR, else the repository's include/, else pkg-config's includedir.
 fn include_dir() -> PathBuf {
-    if let Some(d) = env::var_os("SRP_INCLUDE_DIR").filter(|d| !d.is_empty()) {
-        return PathBuf::from(d);
+    locate("SRP_INCLUDE_DIR", "include", "srp/srp.h", "includedir", "").unwrap_or_else(|| PathBuf::from("include"))
+}
+
+/// libsrp's data files (demo and tray scenes, robots) for the srp crate's tests and examples, passed
+/// on as DEP_SRP_DATA_DIR: SRP_DATA_DIR, else the repository's data/, else pkg-config's
+/// pkgdatadir/data (the installed share/srp/data).
+fn data_dir() {
+    match locate("SRP_DATA_DIR", "data", "demo_scene.json", "pkgdatadir", "data") {
+        Some(d) => println!("cargo:data_dir={}", d.display()),
+        None => println!("cargo:warning=libsrp's data not found (set SRP_DATA_DIR, or install libsrp for pkg-config)"),
     }
-    let repo = PathBuf::from(env::var("CARGO_MANIFEST_DIR").unwrap()).join("../../../include");
-    if repo.join("srp/srp.h").is_file() {
-        return repo;
-    }
-    pkg_config_variable("includedir").map(PathBuf::from).unwrap_or(repo)
 }
 
 fn link() {
