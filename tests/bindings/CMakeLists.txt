@@ -13,8 +13,8 @@ find_program(SRP_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(SRP_PYTHON3 NAMES python3)
 # Debian's toolchain (scripts/install-deps.sh: cargo), whatever else is on PATH (a rustup toolchain
 # would not show whether the crates build with the rust-version they state).
-find_program(SRP_CARGO NAMES cargo PATHS /usr/bin NO_DEFAULT_PATH)
-find_program(SRP_RUSTC NAMES rustc PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(SRP_DEBIAN_CARGO NAMES cargo PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(SRP_DEBIAN_RUSTC NAMES rustc PATHS /usr/bin NO_DEFAULT_PATH)
 set(work ${CMAKE_BINARY_DIR}/test-work)
 
 if(SRP_PYTHON3)
@@ -38,9 +38,9 @@ if(NOT (SRP_SANITIZE OR SRP_TSAN OR SRP_FUZZ))
     set_tests_properties(python_bindings python_wheel PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
   endif()
 
-  if(SRP_CARGO AND SRP_RUSTC)
+  if(SRP_DEBIAN_CARGO AND SRP_DEBIAN_RUSTC)
     add_test(NAME rust_bindings
-      COMMAND ${CMAKE_COMMAND} -DCARGO=${SRP_CARGO} -DRUSTC=${SRP_RUSTC} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+      COMMAND ${CMAKE_COMMAND} -DCARGO=${SRP_DEBIAN_CARGO} -DRUSTC=${SRP_DEBIAN_RUSTC} -DBUILD_DIR=${CMAKE_BINARY_DIR}
               -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
               -DTARGET_DIR=${CMAKE_BINARY_DIR}/rust-target -DWORK=${work}/rust_bindings
               -DC_COMPILER=${CMAKE_C_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cargo.cmake)

@@ -23,9 +23,12 @@ foreach(cmd ${commands})
   # Each option line "  --name ..." has a default or "(required)"; a long option head puts its
   # description on the next line, so options are counted against defaults.
   string(REGEX MATCHALL "\n  --[a-z]" options "${page}")
-  string(REGEX MATCHALL "\\((default: [^)\n]+|required)\\)" defaults "${page}")
+  string(REGEX MATCHALL "\\(default: " defaults "${page}")
+  string(REGEX MATCHALL "\\(required\\)" required "${page}")
   list(LENGTH options n_options)
   list(LENGTH defaults n_defaults)
+  list(LENGTH required n_required)
+  math(EXPR n_defaults "${n_defaults} + ${n_required}")
   math(EXPR n_options "${n_options} - 1")  # --help, -h
   if(NOT n_options EQUAL n_defaults)
     message(FATAL_ERROR "srp ${cmd} --help: ${n_options} options but ${n_defaults} defaults:\n${page}")

@@ -1,7 +1,7 @@
 # ctest install_consumer: `cmake --install BUILD_DIR --prefix WORK/prefix`, checks what was
-# installed (files, SONAME, no private dependencies in the package or srp.pc), then configures,
-# builds and runs tests/consumer with find_package(srp CONFIG) and with pkg-config, and compiles it
-# once more by hand from `pkg-config --cflags --libs srp`.
+# installed (files, SONAME, no private dependencies in the package or srp.pc, the include folder
+# listed once), then configures, builds and runs tests/consumer with find_package(srp CONFIG) and
+# with pkg-config, and compiles it once more by hand from `pkg-config --cflags --libs srp`.
 # -D: BUILD_DIR, SOURCE_DIR, WORK, LIBDIR (CMAKE_INSTALL_LIBDIR), C_COMPILER.
 cmake_minimum_required(VERSION 3.20)
 function(run what)
@@ -41,6 +41,19 @@ foreach(f ${pkg_files} ${lib}/pkgconfig/srp.pc)
     message(FATAL_ERROR "${f} mentions a private dependency (${CMAKE_MATCH_1})")
   endif()
 endforeach()
+
+# srp::srp's include folder is listed once (an INCLUDES DESTINATION beside the INSTALL_INTERFACE
+# include directory would list it twice).
+file(READ ${lib}/cmake/srp/srpTargets.cmake targets_text)
+if(NOT targets_text MATCHES "INTERFACE_INCLUDE_DIRECTORIES \"([^\"]*)\"")
+  message(FATAL_ERROR "srpTargets.cmake sets no INTERFACE_INCLUDE_DIRECTORIES")
+endif()
+set(include_dirs "${CMAKE_MATCH_1}")
+set(unique_dirs ${include_dirs})
+list(REMOVE_DUPLICATES unique_dirs)
+if(NOT include_dirs STREQUAL unique_dirs)
+  message(FATAL_ERROR "srpTargets.cmake lists an include folder more than once: ${include_dirs}")
+endif()
 
 set(scene ${SOURCE_DIR}/data/tray_init.json)
 # 1. find_package(srp CONFIG REQUIRED)

@@ -136,7 +136,7 @@ def cli(bin_dir, data, scratch):
     check(doc.get("frame", "camera") == "camera", "poses in the camera frame")
     check_translations([(o["id"], o["pose"]["p"]) for o in objects], truth)
     check(open(overlay, "rb").read(8) == b"\x89PNG\r\n\x1a\n", "the overlay is a PNG")
-    _, err = run([srp] + args, expect_rc=1)
+    _, err = run([srp] + args, expect_rc=2)  # a usage error
     check("--count is required" in err, "a missing --count is named")
 
     csv = os.path.join(scratch, "results.csv")
