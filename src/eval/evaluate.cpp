@@ -99,6 +99,72 @@ std::string describe_symmetry(const ObjectModel& o) {
   return o.symmetries.empty() ? "none" : discrete;
 }
 
+// The first max_scenes scene folders of the split and their first max_images images.
+struct DatasetImages {
+  std::map<std::pair<int, int>, ImageData> images;
+  std::vector<int> scene_ids;
+};
+DatasetImages load_images(const fs::path& split, const Catalog& catalog, const EvalOptions& options) {
+  DatasetImages out;
+  for (const auto& entry : fs::directory_iterator(split)) {
+    if (!entry.is_directory()) continue;
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
+    out.scene_ids.push_back(std::stoi(name));
+  }
+  std::sort(out.scene_ids.begin(), out.scene_ids.end());
+  if (out.scene_ids.empty()) fail(SRP_E_NOT_FOUND, "dataset '" + split.string() + "' has no scene folders");
+  if (int(out.scene_ids.size()) > options.max_scenes) out.scene_ids.resize(size_t(std::max(0, options.max_scenes)));
+  for (int s : out.scene_ids) {
+    const fs::path dir = split / six(s);
+    const auto cams = read_scene_camera((dir / "scene_camera.json").string());
+    const auto gts = read_scene_gt((dir / "scene_gt.json").string());
+    const auto infos = read_scene_gt_info((dir / "scene_gt_info.json").string());
+    int taken = 0;
+    for (const auto& [im, gt] : gts) {
+      if (taken++ >= options.max_images) break;
+      const auto c = cams.find(im);
+      const auto i = infos.find(im);
+      if (c == cams.end()) fail(SRP_E_FORMAT, (dir / "scene_camera.json").string() + ": no entry for image " + std::to_string(im));
+      if (i == infos.end() || i->second.size() != gt.size())
+        fail(SRP_E_FORMAT, (dir / "scene_gt_info.json").string() + ": image " + std::to_string(im) +
+                               " needs one entry per scene_gt.json instance (" + std::to_string(gt.size()) + ")");
+      for (const auto& g : gt)
+        if (!catalog.find(g.obj_id))
+          fail(SRP_E_FORMAT, (dir / "scene_gt.json").string() + ": image " + std::to_string(im) + ": obj_id " +
+                                 std::to_string(g.obj_id) + " is not in models_info.json");
+      ImageData d{c->second, gt, i->second, (dir / "depth" / (six(im) + ".png")).string()};
+      out.images.emplace(std::make_pair(s, im), std::move(d));
+    }
+  }
+  return out;
+}
+
+// The recalls of the matched instances: the (dt, dtheta) grid and BOP19's AR_MSSD, AR_MSPD and
+// AR_VSD (MSPD's thresholds scaled by width / 640, VSD's averaged over n_vsd_taus x its thetas).
+void compute_recalls(EvalReport& report, double width, size_t n_vsd_taus) {
+  report.targets = int(report.instances.size());
+  const double n = std::max(1, report.targets);
+  report.grid.assign(report.grid_dt.size(), std::vector<double>(report.grid_dtheta_deg.size(), 0));
+  const std::vector<double> mssd_taus = steps(0.05, 0.05, 10), mspd_taus = steps(5, 5, 10), vsd_thetas = steps(0.05, 0.05, 10);
+  double sum_mssd = 0, sum_mspd = 0, sum_vsd = 0;
+  for (const InstanceEval& e : report.instances) {
+    if (!e.matched) continue;
+    ++report.matched;
+    for (size_t a = 0; a < report.grid_dt.size(); ++a)
+      for (size_t b = 0; b < report.grid_dtheta_deg.size(); ++b)
+        if (e.te <= report.grid_dt[a] && e.re_deg <= report.grid_dtheta_deg[b]) report.grid[a][b] += 1 / n;
+    for (double t : mssd_taus) sum_mssd += e.mssd < t * e.diameter;
+    for (double t : mspd_taus) sum_mspd += e.mspd < t * width / 640;
+    for (double err : e.vsd)
+      for (double th : vsd_thetas) sum_vsd += err < th;
+  }
+  report.ar_mssd = sum_mssd / (n * double(mssd_taus.size()));
+  report.ar_mspd = sum_mspd / (n * double(mspd_taus.size()));
+  report.ar_vsd = sum_vsd / (n * double(n_vsd_taus * vsd_thetas.size()));
+  report.ar = (report.ar_mssd + report.ar_mspd + report.ar_vsd) / 3;
+}
+
 // The targets file as image -> object id -> inst_count (empty without a file).
 using Targets = std::map<std::pair<int, int>, std::map<int, int>>;
 Targets read_targets(const std::string& path) {
@@ -125,39 +191,9 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
   report.targets_source = targets.empty() ? "visible instances" : "file " + options.targets_file;
 
   // ---- the dataset's images ---------------------------------------------------------------------
-  std::map<std::pair<int, int>, ImageData> images;
-  std::vector<int> scene_ids;
-  for (const auto& entry : fs::directory_iterator(split)) {
-    if (!entry.is_directory()) continue;
-    const std::string name = entry.path().filename().string();
-    if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
-    scene_ids.push_back(std::stoi(name));
-  }
-  std::sort(scene_ids.begin(), scene_ids.end());
-  if (scene_ids.empty()) fail(SRP_E_NOT_FOUND, "dataset '" + split.string() + "' has no scene folders");
-  if (int(scene_ids.size()) > options.max_scenes) scene_ids.resize(size_t(std::max(0, options.max_scenes)));
-  for (int s : scene_ids) {
-    const fs::path dir = split / six(s);
-    const auto cams = read_scene_camera((dir / "scene_camera.json").string());
-    const auto gts = read_scene_gt((dir / "scene_gt.json").string());
-    const auto infos = read_scene_gt_info((dir / "scene_gt_info.json").string());
-    int taken = 0;
-    for (const auto& [im, gt] : gts) {
-      if (taken++ >= options.max_images) break;
-      const auto c = cams.find(im);
-      const auto i = infos.find(im);
-      if (c == cams.end()) fail(SRP_E_FORMAT, (dir / "scene_camera.json").string() + ": no entry for image " + std::to_string(im));
-      if (i == infos.end() || i->second.size() != gt.size())
-        fail(SRP_E_FORMAT, (dir / "scene_gt_info.json").string() + ": image " + std::to_string(im) +
-                               " needs one entry per scene_gt.json instance (" + std::to_string(gt.size()) + ")");
-      for (const auto& g : gt)
-        if (!catalog.find(g.obj_id))
-          fail(SRP_E_FORMAT, (dir / "scene_gt.json").string() + ": image " + std::to_string(im) + ": obj_id " +
-                                 std::to_string(g.obj_id) + " is not in models_info.json");
-      ImageData d{c->second, gt, i->second, (dir / "depth" / (six(im) + ".png")).string()};
-      images.emplace(std::make_pair(s, im), std::move(d));
-    }
-  }
+  DatasetImages loaded = load_images(split, catalog, options);
+  const std::map<std::pair<int, int>, ImageData>& images = loaded.images;
+  const std::vector<int>& scene_ids = loaded.scene_ids;
 
   // ---- the results, validated against the dataset -----------------------------------------------
   const std::vector<BopResult> results = read_results_csv(results_csv);
@@ -266,28 +302,9 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
   }
 
   // ---- recalls ----------------------------------------------------------------------------------
-  report.targets = int(report.instances.size());
-  const double n = std::max(1, report.targets);
-  report.grid.assign(report.grid_dt.size(), std::vector<double>(report.grid_dtheta_deg.size(), 0));
-  const std::vector<double> mssd_taus = steps(0.05, 0.05, 10), mspd_taus = steps(5, 5, 10), vsd_thetas = steps(0.05, 0.05, 10);
   double width = 640;
   if (!images.empty() && images.begin()->second.camera.camera.width > 0) width = images.begin()->second.camera.camera.width;
-  double sum_mssd = 0, sum_mspd = 0, sum_vsd = 0;
-  for (const InstanceEval& e : report.instances) {
-    if (!e.matched) continue;
-    ++report.matched;
-    for (size_t a = 0; a < report.grid_dt.size(); ++a)
-      for (size_t b = 0; b < report.grid_dtheta_deg.size(); ++b)
-        if (e.te <= report.grid_dt[a] && e.re_deg <= report.grid_dtheta_deg[b]) report.grid[a][b] += 1 / n;
-    for (double t : mssd_taus) sum_mssd += e.mssd < t * e.diameter;
-    for (double t : mspd_taus) sum_mspd += e.mspd < t * width / 640;
-    for (double err : e.vsd)
-      for (double th : vsd_thetas) sum_vsd += err < th;
-  }
-  report.ar_mssd = sum_mssd / (n * double(mssd_taus.size()));
-  report.ar_mspd = sum_mspd / (n * double(mspd_taus.size()));
-  report.ar_vsd = sum_vsd / (n * double(vsd_taus.size() * vsd_thetas.size()));
-  report.ar = (report.ar_mssd + report.ar_mspd + report.ar_vsd) / 3;
+  compute_recalls(report, width, vsd_taus.size());
   report.images_timed = int(image_times.size());
   if (!image_times.empty()) {
     report.time_per_image_median = median(image_times);
