@@ -4,6 +4,8 @@
 // task's name, families and relations. Each pair runs with `srp run --goal ... --start ...`.
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/data_dir.hpp"
+#include "cli/help.hpp"
 #include "execute/closed_loop.hpp"
 #include "execute/task_suite.hpp"
 #include "io/scene_json.hpp"
@@ -15,25 +17,22 @@
 #include <filesystem>
 #include <fstream>
 
-#ifndef SRP_ROBOT_CONFIG
-#define SRP_ROBOT_CONFIG "data/robots/fetch_like.robot.json"
-#endif
-
 namespace srp::cli {
 
 int cmd_gen_tasks(int argc, char** argv) {
-  Args args(argc, argv, 3);
-  args.allow_only({"seed", "count", "robot"});
-  if (args.positional().size() != 1) fail(SRP_E_INVALID_ARG, "usage: srp gen tasks OUT_DIR [--seed S] [--count N] [--robot CONFIG.json]");
+  const Args args = parse_args(argc, argv, "gen");
+  if (args.positional().size() != 2) usage_fail("expected one argument: srp gen tasks OUT_DIR [--seed S] [--count N]");
+  for (const char* other : {"catalog", "scenes", "images", "det-jitter", "det-confusion", "det-false-positives"})
+    if (args.has(other)) usage_fail(std::string("--") + other + " is not an option of srp gen tasks");
   execute::TaskSuiteOptions o;
   o.count = args.get_int("count", o.count);
   const int seed = args.get_int("seed", 1);
-  if (seed < 0) fail(SRP_E_INVALID_ARG, "--seed expects a non-negative integer");
+  if (seed < 0) usage_fail("--seed expects a non-negative integer");
   o.seed = uint64_t(seed);
-  const motion::RobotModel robot = motion::load_robot(args.get("robot", SRP_ROBOT_CONFIG));
+  const motion::RobotModel robot = motion::load_robot(args.has("robot") ? args.get("robot") : data_file("robots/fetch_like.robot.json", "--robot"));
   const Catalog catalog = make_tableware();
   const std::vector<execute::TrayTask> tasks = execute::generate_tray_tasks(catalog, robot, o);
-  const std::filesystem::path out = args.positional()[0];
+  const std::filesystem::path out = args.positional()[1];
   const Camera camera = execute::SimOptions{}.camera;
   const Pose camera_from_table = execute::head_camera_from_table(robot, robot.table_from_base);
   nlohmann::json index = nlohmann::json::array();

@@ -6,6 +6,8 @@
 // scene, 1 otherwise (or on an error).
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/data_dir.hpp"
+#include "cli/help.hpp"
 #include "cli/task_report.hpp"
 #include "execute/tray_tasks.hpp"
 #include "io/scene_json.hpp"
@@ -15,23 +17,17 @@
 #include <filesystem>
 #include <fstream>
 
-#ifndef SRP_ROBOT_CONFIG
-#define SRP_ROBOT_CONFIG "data/robots/fetch_like.robot.json"
-#endif
-
 namespace srp::cli {
 
 int cmd_run(int argc, char** argv) {
-  Args args(argc, argv, 2, {"true-poses"});
-  args.allow_only({"goal", "start", "out", "robot", "catalog", "true-poses", "replans"});
-  if (!args.has("goal") || !args.has("start") || !args.positional().empty())
-    fail(SRP_E_INVALID_ARG, "usage: srp run --goal GOAL.json --start START.json [--out DIR] [--true-poses] [--robot CONFIG.json] "
-                            "[--catalog PATH|tableware] [--replans N]");
+  const Args args = parse_args(argc, argv, "run");
+  if (!args.has("goal") || !args.has("start")) usage_fail("--goal and --start are required");
+  if (!args.positional().empty()) usage_fail("srp run takes no arguments, only options");
   const SceneFile goal = read_scene_json(args.get("goal"));
   const SceneFile start = read_scene_json(args.get("start"));
   const std::string catalog_path = args.get("catalog", "tableware");
   const Catalog catalog = catalog_path == "tableware" ? make_tableware() : load_catalog(catalog_path);
-  const motion::RobotModel robot = motion::load_robot(args.get("robot", SRP_ROBOT_CONFIG));
+  const motion::RobotModel robot = motion::load_robot(args.has("robot") ? args.get("robot") : data_file("robots/fetch_like.robot.json", "--robot"));
   const std::filesystem::path out = args.get("out", "srp-run");
   std::filesystem::create_directories(out);
   const std::string name = std::filesystem::path(args.get("goal")).stem().string() + " from " +
@@ -39,7 +35,7 @@ int cmd_run(int argc, char** argv) {
   execute::TrayTaskOptions options;
   options.true_poses = args.has("true-poses");
   options.execute.max_replans = args.get_int("replans", options.execute.max_replans);
-  if (options.execute.max_replans < 0) fail(SRP_E_INVALID_ARG, "--replans must be >= 0");
+  if (options.execute.max_replans < 0) usage_fail("--replans must be >= 0");
   const execute::TrayTaskResult r =
       execute::run_tray_task(robot, catalog, execute::tray_task_from_scenes(name, goal.scene, start.scene), options);
   const nlohmann::json report = report_task(r, out.string(), "task");

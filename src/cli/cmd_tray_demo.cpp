@@ -3,6 +3,8 @@
 // success counts (estimated final scene; simulator's true scene, execute/task_verdict.hpp).
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/data_dir.hpp"
+#include "cli/help.hpp"
 #include "cli/task_report.hpp"
 #include "execute/tray_tasks.hpp"
 #include "model/tableware.hpp"
@@ -13,18 +15,14 @@
 #include <filesystem>
 #include <fstream>
 
-#ifndef SRP_ROBOT_CONFIG
-#define SRP_ROBOT_CONFIG "data/robots/fetch_like.robot.json"
-#endif
-
 namespace srp::cli {
 
 int cmd_tray_demo(int argc, char** argv) {
-  Args args(argc, argv, 2);
-  args.allow_only({"out", "tasks", "robot", "seed"});
+  const Args args = parse_args(argc, argv, "tray-demo");
+  if (!args.positional().empty()) usage_fail("srp tray-demo takes no arguments, only options");
   const std::filesystem::path out = args.get("out", "srp-tray-demo");
   std::filesystem::create_directories(out);
-  const motion::RobotModel robot = motion::load_robot(args.get("robot", SRP_ROBOT_CONFIG));
+  const motion::RobotModel robot = motion::load_robot(args.has("robot") ? args.get("robot") : data_file("robots/fetch_like.robot.json", "--robot"));
   const Catalog catalog = make_tableware();
   std::vector<execute::TrayTask> tasks = execute::builtin_tray_tasks(catalog, robot, uint64_t(args.get_int("seed", 1)));
   const int limit = args.get_int("tasks", int(tasks.size()));

@@ -99,32 +99,23 @@ std::string describe_symmetry(const ObjectModel& o) {
   return o.symmetries.empty() ? "none" : discrete;
 }
 
-}  // namespace
-
-EvalReport evaluate(const std::string& dataset_dir, const std::string& results_csv, const EvalOptions& options) {
-  const fs::path root(dataset_dir);
-  if (!fs::is_directory(root)) fail(SRP_E_NOT_FOUND, "dataset folder '" + dataset_dir + "' does not exist");
-  const fs::path split = fs::is_directory(root / "test") ? root / "test" : root;
-  CatalogOptions copts;
-  copts.lod_triangles.clear();  // evaluation uses the full meshes only
-  Catalog catalog = load_bop_models(find_models_dir(root), copts);
-  EvalReport report;
-  report.symmetries = apply_symmetry_source(options, catalog);
-  for (const ObjectModel& o : catalog.objects) report.object_symmetry[o.id] = describe_symmetry(o);
-
-  // ---- the dataset's images ---------------------------------------------------------------------
+// The first max_scenes scene folders of the split and their first max_images images.
+struct DatasetImages {
   std::map<std::pair<int, int>, ImageData> images;
   std::vector<int> scene_ids;
+};
+DatasetImages load_images(const fs::path& split, const Catalog& catalog, const EvalOptions& options) {
+  DatasetImages out;
   for (const auto& entry : fs::directory_iterator(split)) {
     if (!entry.is_directory()) continue;
     const std::string name = entry.path().filename().string();
     if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
-    scene_ids.push_back(std::stoi(name));
+    out.scene_ids.push_back(std::stoi(name));
   }
-  std::sort(scene_ids.begin(), scene_ids.end());
-  if (scene_ids.empty()) fail(SRP_E_NOT_FOUND, "dataset '" + split.string() + "' has no scene folders");
-  if (int(scene_ids.size()) > options.max_scenes) scene_ids.resize(size_t(std::max(0, options.max_scenes)));
-  for (int s : scene_ids) {
+  std::sort(out.scene_ids.begin(), out.scene_ids.end());
+  if (out.scene_ids.empty()) fail(SRP_E_NOT_FOUND, "dataset '" + split.string() + "' has no scene folders");
+  if (int(out.scene_ids.size()) > options.max_scenes) out.scene_ids.resize(size_t(std::max(0, options.max_scenes)));
+  for (int s : out.scene_ids) {
     const fs::path dir = split / six(s);
     const auto cams = read_scene_camera((dir / "scene_camera.json").string());
     const auto gts = read_scene_gt((dir / "scene_gt.json").string());
@@ -143,9 +134,66 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
           fail(SRP_E_FORMAT, (dir / "scene_gt.json").string() + ": image " + std::to_string(im) + ": obj_id " +
                                  std::to_string(g.obj_id) + " is not in models_info.json");
       ImageData d{c->second, gt, i->second, (dir / "depth" / (six(im) + ".png")).string()};
-      images.emplace(std::make_pair(s, im), std::move(d));
+      out.images.emplace(std::make_pair(s, im), std::move(d));
     }
   }
+  return out;
+}
+
+// The recalls of the matched instances: the (dt, dtheta) grid and BOP19's AR_MSSD, AR_MSPD and
+// AR_VSD (MSPD's thresholds scaled by width / 640, VSD's averaged over n_vsd_taus x its thetas).
+void compute_recalls(EvalReport& report, double width, size_t n_vsd_taus) {
+  report.targets = int(report.instances.size());
+  const double n = std::max(1, report.targets);
+  report.grid.assign(report.grid_dt.size(), std::vector<double>(report.grid_dtheta_deg.size(), 0));
+  const std::vector<double> mssd_taus = steps(0.05, 0.05, 10), mspd_taus = steps(5, 5, 10), vsd_thetas = steps(0.05, 0.05, 10);
+  double sum_mssd = 0, sum_mspd = 0, sum_vsd = 0;
+  for (const InstanceEval& e : report.instances) {
+    if (!e.matched) continue;
+    ++report.matched;
+    for (size_t a = 0; a < report.grid_dt.size(); ++a)
+      for (size_t b = 0; b < report.grid_dtheta_deg.size(); ++b)
+        if (e.te <= report.grid_dt[a] && e.re_deg <= report.grid_dtheta_deg[b]) report.grid[a][b] += 1 / n;
+    for (double t : mssd_taus) sum_mssd += e.mssd < t * e.diameter;
+    for (double t : mspd_taus) sum_mspd += e.mspd < t * width / 640;
+    for (double err : e.vsd)
+      for (double th : vsd_thetas) sum_vsd += err < th;
+  }
+  report.ar_mssd = sum_mssd / (n * double(mssd_taus.size()));
+  report.ar_mspd = sum_mspd / (n * double(mspd_taus.size()));
+  report.ar_vsd = sum_vsd / (n * double(n_vsd_taus * vsd_thetas.size()));
+  report.ar = (report.ar_mssd + report.ar_mspd + report.ar_vsd) / 3;
+}
+
+// The targets file as image -> object id -> inst_count (empty without a file).
+using Targets = std::map<std::pair<int, int>, std::map<int, int>>;
+Targets read_targets(const std::string& path) {
+  Targets t;
+  if (path.empty()) return t;
+  for (const BopTarget& e : read_bop_targets(path)) t[{e.scene_id, e.im_id}][e.obj_id] += e.inst_count;
+  if (t.empty()) fail(SRP_E_FORMAT, path + ": no targets");
+  return t;
+}
+
+}  // namespace
+
+EvalReport evaluate(const std::string& dataset_dir, const std::string& results_csv, const EvalOptions& options) {
+  const fs::path root(dataset_dir);
+  if (!fs::is_directory(root)) fail(SRP_E_NOT_FOUND, "dataset folder '" + dataset_dir + "' does not exist");
+  const fs::path split = fs::is_directory(root / "test") ? root / "test" : root;
+  CatalogOptions copts;
+  copts.lod_triangles.clear();  // evaluation uses the full meshes only
+  Catalog catalog = load_bop_models(find_models_dir(root), copts);
+  EvalReport report;
+  report.symmetries = apply_symmetry_source(options, catalog);
+  for (const ObjectModel& o : catalog.objects) report.object_symmetry[o.id] = describe_symmetry(o);
+  const Targets targets = read_targets(options.targets_file);
+  report.targets_source = targets.empty() ? "visible instances" : "file " + options.targets_file;
+
+  // ---- the dataset's images ---------------------------------------------------------------------
+  DatasetImages loaded = load_images(split, catalog, options);
+  const std::map<std::pair<int, int>, ImageData>& images = loaded.images;
+  const std::vector<int>& scene_ids = loaded.scene_ids;
 
   // ---- the results, validated against the dataset -----------------------------------------------
   const std::vector<BopResult> results = read_results_csv(results_csv);
@@ -172,6 +220,14 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
   std::map<int, double> scene_times;
 
   for (const auto& [key, img] : images) {
+    const auto image_targets = targets.find(key);
+    if (!targets.empty() && image_targets == targets.end()) continue;  // not a target image: not scored
+    // With a targets file, the objects it lists are the targets and inst_count estimates of each are scored.
+    auto estimates_scored = [&](int obj_id, int n_gt) {
+      if (targets.empty()) return n_gt;
+      const auto it = image_targets->second.find(obj_id);
+      return it == image_targets->second.end() ? 0 : std::min(n_gt, it->second);
+    };
     ++report.images;
     const Camera cam = img.camera.camera;
     std::vector<InstanceEval> inst(img.gt.size());
@@ -199,7 +255,7 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
         const ObjectModel& model = *catalog.find(res.obj_id);
         int n_gt = 0;
         for (const auto& g : img.gt) n_gt += g.obj_id == res.obj_id;
-        if (used_per_obj[res.obj_id] >= n_gt) continue;  // more estimates than instances: ignored
+        if (used_per_obj[res.obj_id] >= estimates_scored(res.obj_id, n_gt)) continue;  // more estimates than instances: ignored
         if (!points.count(model.id)) {
           points[model.id] = model_points(model);
           symmetries[model.id] = symmetry_transforms(model);
@@ -241,32 +297,14 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
       }
     }
     for (auto& e : inst)
-      if (counts_as_visible(img.info[size_t(e.gt_index)], options.min_visib_fract)) report.instances.push_back(std::move(e));
+      if (counts_as_visible(img.info[size_t(e.gt_index)], options.min_visib_fract) && estimates_scored(e.obj_id, 1) > 0)
+        report.instances.push_back(std::move(e));
   }
 
   // ---- recalls ----------------------------------------------------------------------------------
-  report.targets = int(report.instances.size());
-  const double n = std::max(1, report.targets);
-  report.grid.assign(report.grid_dt.size(), std::vector<double>(report.grid_dtheta_deg.size(), 0));
-  const std::vector<double> mssd_taus = steps(0.05, 0.05, 10), mspd_taus = steps(5, 5, 10), vsd_thetas = steps(0.05, 0.05, 10);
   double width = 640;
   if (!images.empty() && images.begin()->second.camera.camera.width > 0) width = images.begin()->second.camera.camera.width;
-  double sum_mssd = 0, sum_mspd = 0, sum_vsd = 0;
-  for (const InstanceEval& e : report.instances) {
-    if (!e.matched) continue;
-    ++report.matched;
-    for (size_t a = 0; a < report.grid_dt.size(); ++a)
-      for (size_t b = 0; b < report.grid_dtheta_deg.size(); ++b)
-        if (e.te <= report.grid_dt[a] && e.re_deg <= report.grid_dtheta_deg[b]) report.grid[a][b] += 1 / n;
-    for (double t : mssd_taus) sum_mssd += e.mssd < t * e.diameter;
-    for (double t : mspd_taus) sum_mspd += e.mspd < t * width / 640;
-    for (double err : e.vsd)
-      for (double th : vsd_thetas) sum_vsd += err < th;
-  }
-  report.ar_mssd = sum_mssd / (n * double(mssd_taus.size()));
-  report.ar_mspd = sum_mspd / (n * double(mspd_taus.size()));
-  report.ar_vsd = sum_vsd / (n * double(vsd_taus.size() * vsd_thetas.size()));
-  report.ar = (report.ar_mssd + report.ar_mspd + report.ar_vsd) / 3;
+  compute_recalls(report, width, vsd_taus.size());
   report.images_timed = int(image_times.size());
   if (!image_times.empty()) {
     report.time_per_image_median = median(image_times);
@@ -286,6 +324,7 @@ std::string format_report(const EvalReport& r) {
   std::snprintf(buf, sizeof buf, "targets %d (visib >= 0.1), matched %d, estimates %d, images %d\n", r.targets,
                 r.matched, r.estimates, r.images);
   s += buf;
+  s += "targets from: " + r.targets_source + "\n";
   s += "symmetries: " + r.symmetries;
   if (r.symmetries != "annotated") {
     std::string sep = " — ";
@@ -325,6 +364,7 @@ nlohmann::json report_to_json(const EvalReport& r, bool per_instance) {
   json j;
   j["targets"] = r.targets, j["matched"] = r.matched, j["estimates"] = r.estimates, j["images"] = r.images;
   j["symmetries"] = r.symmetries;
+  j["targets_from"] = r.targets_source;
   json per_object = json::object();
   for (const auto& [id, what] : r.object_symmetry) per_object[std::to_string(id)] = what;
   j["object_symmetries"] = per_object;
