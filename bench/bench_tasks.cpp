@@ -153,6 +153,12 @@ int main(int argc, char** argv) {
           failed.push_back({{"task", r.name}, {"class", failure_class(r)}, {"message", r.message}, {"problems", r.verdict.problems}});
           if (verbose) std::fprintf(stderr, "%s [%s] %s: %s\n", set_name.c_str(), m.name.c_str(), r.name.c_str(), failure_class(r).c_str());
         }
+        std::vector<size_t> by_time(tasks.size());
+        for (size_t i = 0; i < tasks.size(); ++i) by_time[i] = i;
+        std::sort(by_time.begin(), by_time.end(), [&](size_t a, size_t b) { return seconds[a] > seconds[b]; });
+        nlohmann::json slowest = nlohmann::json::array();
+        for (size_t k = 0; k < std::min<size_t>(3, by_time.size()); ++k)
+          slowest.push_back({{"task", results[by_time[k]].name}, {"seconds", seconds[by_time[k]]}, {"replans", results[by_time[k]].replans}});
         nlohmann::json fam;
         for (const auto& [f, c] : by_family) fam[f] = {{"succeeded", c.first}, {"tasks", c.second}};
         out[set_name][m.name] = {{"tasks", tasks.size()},
@@ -165,6 +171,7 @@ int main(int argc, char** argv) {
                                  {"by_family", fam},
                                  {"median_s_per_task", quantile(seconds, 0.5)},
                                  {"p95_s_per_task", quantile(seconds, 0.95)},
+                                 {"slowest", slowest},
                                  {"failed", failed}};
       }
     out["targets"] = {{"generated_perceived", 0.95}, {"generated_true_poses", 0.98}, {"builtin", 1.0}};

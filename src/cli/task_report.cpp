@@ -25,6 +25,9 @@ RgbImage strip(const std::vector<const execute::Observation*>& views) {
 nlohmann::json report_task(const execute::TrayTaskResult& r, const std::string& directory, const std::string& stem) {
   write_rgb_png(strip({&r.goal_view, &r.start_view, &r.final_view}), (std::filesystem::path(directory) / (stem + ".png")).string());
   const execute::TaskVerdict& v = r.verdict;
+  nlohmann::json executed = nlohmann::json::array();
+  for (const auto& s : r.executed)
+    executed.push_back({{"action", s.action}, {"success", s.success}, {"message", s.message}, {"observed", s.observed_relations}});
   std::printf("%-40s %s  true %s  steps %2d  replans %d  perception %.1f s  planning %.2f s  execution %.1f s%s%s\n", r.name.c_str(),
               r.success ? "ok  " : "FAIL", r.true_success ? "ok  " : "FAIL", r.steps, r.replans, r.perception_s, r.planning_s,
               r.execution_s, r.message.empty() ? "" : "  ", r.message.c_str());
@@ -45,6 +48,8 @@ nlohmann::json report_task(const execute::TrayTaskResult& r, const std::string& 
           {"final_relations", r.final_relations},
           {"missing", r.missing},
           {"steps", r.steps},
+          {"executed", executed},
+          {"planning_notes", r.planning_notes},
           {"replans", r.replans},
           {"message", r.message},
           {"perception_s", r.perception_s},

@@ -167,6 +167,16 @@ std::optional<Scene> observe_scene(const Catalog& catalog, Controller& controlle
   return std::nullopt;
 }
 
+// The relations the plan depends on: every object's support, and the near pairs the goal asks
+// for (a "near" that no goal relation names, gained or lost by a few millimetres at a region's
+// edge, changes nothing the plan does).
+std::vector<std::string> relations_that_matter(const std::vector<std::string>& relations, const std::vector<std::string>& goal) {
+  std::vector<std::string> out;
+  for (const auto& r : relations)
+    if (r.find(" near ") == std::string::npos || std::find(goal.begin(), goal.end(), r) != goal.end()) out.push_back(r);
+  return out;
+}
+
 std::vector<std::string> missing_relations(const Catalog& catalog, const Scene& goal, const Scene& scene) {
   const std::vector<std::string> want = relation_summary(catalog, goal), got = relation_summary(catalog, scene);
   std::vector<std::string> missing;
@@ -182,6 +192,7 @@ ExecutionReport execute_plan(const motion::RobotModel& robot, const Catalog& cat
                              Controller& controller, const ExecuteOptions& options) {
   const auto t_start = Clock::now();
   ExecutionReport report;
+  const std::vector<std::string> goal_relations = relation_summary(catalog, goal);
   motion::TaskMotionPlan plan = first_plan;
   Scene expected = initial;  // what the world should look like before plan.steps[k]
   Scene checkpoint = initial;  // the expected scene at the last empty hand
@@ -218,7 +229,8 @@ ExecutionReport execute_plan(const motion::RobotModel& robot, const Catalog& cat
       observed_scene = observe_scene(catalog, controller, expected, options);
       if (observed_scene) {
         s.observed_relations = relation_summary(catalog, *observed_scene);
-        if (s.observed_relations != relation_summary(catalog, expected)) {
+        if (relations_that_matter(s.observed_relations, goal_relations) !=
+            relations_that_matter(relation_summary(catalog, expected), goal_relations)) {
           s.success = false;
           s.message = "the observed scene graph deviates from the expected one";
         }

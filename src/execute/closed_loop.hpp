@@ -2,13 +2,13 @@
 //
 // Per step: the segments' trajectories are sent in order, the gripper closes after an approach and
 // opens after a descent. After each place (hand empty), when the controller can observe, the scene
-// is re-perceived with DIGEST seeded by the expected scene (detections are the expected objects'
-// projected boxes, 3-DoF mode on the known table) and its scene graph compared with the expected
-// one (every object's supporter and near parents). A failed controller call or a deviation leads
-// to replanning (task and motion) from the observed scene when there is one, else from the
-// expected state before the failed step (a failure while carrying cannot be recovered without an
-// observation), at most max_replans times. The result is a report: per step the action, success,
-// the observed relations and time.
+// is re-perceived (perceive_expected, or the options' scene observer) and its scene graph compared
+// with the expected one: every object's supporter, and the near pairs that the goal asks for. A
+// failed controller call or a deviation leads to replanning (task and motion) from the observed
+// scene when there is one, else from the expected state before the failed step (a failure while
+// carrying cannot be recovered without an observation), at most max_replans times; when no
+// replan is left, the hand lets go of what it holds. The result is a report: per step the action,
+// success, the observed relations and time.
 #pragma once
 
 #include "execute/controller.hpp"

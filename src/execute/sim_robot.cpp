@@ -72,6 +72,7 @@ struct SimulatedRobot::Impl {
     }
     sim::PhysicsOptions po;
     po.table_half_extents = Eigen::Vector2d(options.table_size_x / 2, options.table_size_y / 2);
+    po.polyhedral_contacts = true;
     const sim::SettleResult settled = sim::settle(bodies, po);
     for (int i : moving) world.set_object_pose(i, settled.table_from_object[size_t(i)]);
     sync_truth();

@@ -2,6 +2,7 @@
 #include "execute/task_suite.hpp"
 
 #include "core/error.hpp"
+#include "motion/manipulation.hpp"
 #include "motion/workspace.hpp"
 #include "scene/scene_graph.hpp"
 #include "sim/contact_check.hpp"
@@ -35,6 +36,7 @@ const Eigen::Vector2d kTrayInner(0.188, 0.138);
 
 struct Draw {
   const Catalog& catalog;
+  const motion::RobotModel& robot;
   sim::Rng& rng;
   const std::function<bool(const Eigen::Vector2d&, double)>& allowed;
 
@@ -275,6 +277,12 @@ std::optional<std::vector<sim::PlacedObject>> place_layout(const Layout& l, Draw
   return out;
 }
 
+sim::PhysicsOptions physics_options() {
+  sim::PhysicsOptions o;
+  o.polyhedral_contacts = true;  // as the simulated robot settles what it releases
+  return o;
+}
+
 int depth_of(const Layout& l, size_t i) {
   int depth = 0;
   for (int p = l[i].parent; p >= 0; p = l[size_t(p)].parent) ++depth;
@@ -296,7 +304,7 @@ bool settle_layout(const Layout& l, std::vector<sim::PlacedObject>& objects, con
       bodies.push_back({catalog.find(l[i].id), objects[i].table_from_object, dynamic, false});
       index.push_back(i);
     }
-    const sim::SettleResult r = sim::settle(bodies, sim::PhysicsOptions{});
+    const sim::SettleResult r = sim::settle(bodies, physics_options());
     if (!r.at_rest) return false;
     for (size_t k = 0; k < index.size(); ++k) {
       const Pose& before = objects[index[k]].table_from_object;
@@ -330,11 +338,34 @@ bool graph_matches(const Layout& l, const std::vector<sim::PlacedObject>& object
   return true;
 }
 
+// Every object that stands on or in another and carries nothing can be picked where it stands (a
+// grasp with collision-free IK, approach, lift and a transit from home); table-level objects were
+// drawn where the arm reaches (TableReach), stacks and tray contents stand higher or among others.
+bool pickable(const motion::RobotModel& robot, const Catalog& catalog, const Layout& l,
+              const std::vector<sim::PlacedObject>& objects) {
+  const Scene scene = table_scene(objects);
+  const scene::SceneGraph g = scene::build_scene_graph(catalog, scene);
+  motion::ManipulationPlanner planner(robot, catalog, scene, motion::ManipulationOptions{});
+  const motion::ManipulationPlanner::State home = planner.state();
+  for (size_t i = 0; i < objects.size(); ++i) {
+    if (!g.nodes[size_t(g.node_of_instance(int(i)))].clear || l[i].parent < 0) continue;
+    try {
+      planner.plan_pick(int(i));
+    } catch (const Error& e) {
+      if (e.code() != SRP_E_NO_SOLUTION) throw;
+      return false;
+    }
+    planner.restore(home);
+  }
+  return true;
+}
+
 std::optional<std::vector<sim::PlacedObject>> arrange(const Layout& l, Draw& d, const Pose& tray_pose, bool freeze_tray) {
   auto objects = place_layout(l, d, tray_pose);
   if (!objects) return std::nullopt;
   if (!settle_layout(l, *objects, d.catalog, freeze_tray)) return std::nullopt;
   if (!graph_matches(l, *objects, d.catalog)) return std::nullopt;
+  if (!pickable(d.robot, d.catalog, l, *objects)) return std::nullopt;
   return objects;
 }
 
@@ -371,7 +402,7 @@ std::vector<TrayTask> generate_tray_tasks(const Catalog& catalog, const motion::
   for (int t = 0; t < options.count; ++t) {
     const int gf = t % int(goals.size()), sf = (t / int(goals.size())) % int(starts.size());
     sim::Rng rng(sim::Rng::derive(options.seed, uint64_t(t)));
-    Draw d{catalog, rng, allowed};
+    Draw d{catalog, robot, rng, allowed};
     for (int draw = 0; draw < options.max_draws; ++draw) {
       const Pose tray_pose = centred(*catalog.find(kTray), kTrayCentre + Eigen::Vector2d(rng.uniform(-0.03, 0.03), 0.0),
                                      rng.chance(0.5) ? 0.0 : kPi, 0.0);

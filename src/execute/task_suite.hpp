@@ -16,8 +16,9 @@
 //               bowl or mug on the plate, can or cup on the box), the rest scattered
 //   tray-full   the tray filled with what the goal does not want there
 // A draw is kept when every object settles (Bullet) where it was put, the scene graph reads the
-// intended relations, the tables objects stand where the arm reaches and the head camera sees,
-// and the start differs from the goal in at least one goal relation.
+// intended relations, the table-level objects stand where the arm reaches and the head camera
+// sees, every object that carries nothing can be picked where it stands (in the goal and in the
+// start), and the start differs from the goal in at least one goal relation.
 #pragma once
 
 #include "execute/tray_tasks.hpp"

@@ -84,14 +84,16 @@ TaskVerdict judge_task(const Catalog& catalog, const Scene& goal, const Scene& f
     if (!graph.nodes[size_t(graph.node_of_instance(int(i)))].clear) continue;
     std::vector<sim::PhysicsBody> bodies;
     for (size_t j = 0; j < models.size(); ++j) bodies.push_back({models[j], final_poses[j], j == i, false});
-    const sim::SettleResult settled = sim::settle(bodies, sim::PhysicsOptions{});
+    sim::PhysicsOptions physics;
+    physics.polyhedral_contacts = true;  // as the simulated robot settles what it releases
+    const sim::SettleResult settled = sim::settle(bodies, physics);
     const double moved = (settled.table_from_object[i].translation() - final_poses[i].translation()).norm();
-    const Eigen::Matrix3d turn = final_poses[i].linear().transpose() * settled.table_from_object[i].linear();
-    const double turned = Eigen::AngleAxisd(turn).angle();
+    // Turning about the vertical in place is no instability (a round bowl spins freely in Bullet).
+    const double turned = angle_between(final_poses[i].linear().col(2), settled.table_from_object[i].linear().col(2));
     if (moved > options.stable_distance || turned > options.stable_angle_deg * kPi / 180) {
       v.stable = false;
       v.problems.push_back(models[i]->name + " is not at rest (settles " + std::to_string(int(std::lround(moved * 1000))) +
-                           " mm, " + degrees(turned) + " deg further)");
+                           " mm, tilts " + degrees(turned) + " deg further)");
     }
   }
   v.success = v.relations_hold && v.rest_as_goal && v.supported && v.penetration_free && v.stable;

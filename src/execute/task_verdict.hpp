@@ -3,7 +3,8 @@
 // as in the goal (its up axis within `tilt_tolerance_deg` of the goal's: a cup on its side on the
 // box is not "a cup on the box"), nothing is unsupported, nothing interpenetrates, and the scene is
 // statically stable (each object settled once more with Bullet, alone dynamic among the others
-// frozen, moves no more than `stable_distance` and turns no more than `stable_angle_deg`).
+// frozen, moves no more than `stable_distance` and tilts no more than `stable_angle_deg`; an object
+// that carries others is not moved).
 #pragma once
 
 #include "core/scene.hpp"

@@ -193,6 +193,8 @@ TrayTaskResult run_tray_task(const motion::RobotModel& robot, const Catalog& cat
     const ExecutionReport r = execute_plan(robot, catalog, start, goal, planner, plan, world, eo);
     out.execution_s = seconds_since(t0);
     out.steps = int(r.steps.size());
+    out.executed = r.steps;
+    out.planning_notes = plan.notes;
     out.replans = plan.replans + r.replans;
     out.message = r.message;
   } catch (const Error& e) {

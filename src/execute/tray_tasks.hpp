@@ -67,6 +67,8 @@ struct TrayTaskResult {
   std::vector<std::string> goal_relations, start_relations, final_relations;  // estimated graphs
   std::vector<std::string> missing;  // goal relations missing from the estimated final graph
   int steps = 0, replans = 0;
+  std::vector<StepReport> executed;        // every executed step, replans included
+  std::vector<std::string> planning_notes; // why task-and-motion planning replanned before execution
   std::string message;           // why the execution stopped, else "": it can stop on a deviation
                                  // (no replans left) that the final estimate no longer shows, and the
                                  // task still succeeds by its relations

@@ -271,6 +271,11 @@ ActionMotion ManipulationPlanner::plan_place(int instance, const PlaceTarget& ta
     const auto rest = drop_onto_support(w.world, model, c, target.supporter);
     if (!rest) continue;
     ++resting;
+    // Into a container means below its rim: resting across a tray's wall is not "in" it (and
+    // the simulated release would push it through the wall).
+    if (target.inside && lowest_point(model, *rest) > 0.5 * (lowest_point(w.world.object_model(support), w.world.object_pose(support)) +
+                                                            highest_point(w.world.object_model(support), w.world.object_pose(support))))
+      continue;
     // Both the release pose and the resting pose below it must be free: an object released just
     // above a tray's floor at table height would drop onto the floor, into the tray.
     const Pose release = translated(*rest, Eigen::Vector3d(0, 0, w.options.release_clearance));

@@ -21,13 +21,15 @@ Pose at_height(Pose p, double z) {
   return p;
 }
 
-double highest_z(const ObjectModel& model, const Pose& pose) {
+}  // namespace
+
+double highest_point(const ObjectModel& model, const Pose& pose) {
   double z = -std::numeric_limits<double>::infinity();
   for (const auto& v : model.mesh_at_lod(1).vertices) z = std::max(z, (pose * v.cast<double>()).z());
   return z;
 }
 
-}  // namespace
+double lowest_point(const ObjectModel& model, const Pose& pose) { return pose.translation().z() + lowest_z(model, pose.linear()); }
 
 std::vector<Pose> place_candidates(CollisionWorld& world, int object, const PlaceTarget& target,
                                    const std::optional<Pose>& preferred, int max_candidates) {
@@ -126,7 +128,7 @@ std::optional<Pose> drop_onto_support(CollisionWorld& world, const ObjectModel& 
   const double on_table = -lowest_z(model, candidate.linear()) + 0.0005;
   if (supporter < 0) return at_height(candidate, on_table);
   const ObjectModel& s = world.object_model(supporter);
-  double hi = highest_z(s, world.object_pose(supporter)) + on_table + 0.002;
+  double hi = highest_point(s, world.object_pose(supporter)) + on_table + 0.002;
   if (world.object_hits(model, at_height(candidate, hi), supporter)) return std::nullopt;
   double lo = on_table;
   if (!world.object_hits(model, at_height(candidate, lo), supporter)) return std::nullopt;  // misses the supporter

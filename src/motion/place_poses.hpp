@@ -37,4 +37,8 @@ std::vector<Pose> place_candidates(CollisionWorld& world, int object, const Plac
 std::optional<Pose> drop_onto_support(CollisionWorld& world, const ObjectModel& model, const Pose& candidate,
                                       int supporter);
 
+// Highest / lowest vertex of the object's LOD-1 mesh at a pose, table z (metres).
+double highest_point(const ObjectModel& model, const Pose& pose);
+double lowest_point(const ObjectModel& model, const Pose& pose);
+
 }  // namespace srp::motion

@@ -108,6 +108,7 @@ struct World {
     return body;
   }
 
+  bool polyhedral = false;
   btCollisionShape* hull_shape(const Mesh& mesh, const Eigen::Vector3d& com, double margin) {
     std::vector<double> pts;
     pts.reserve(mesh.vertices.size() * 3);
@@ -119,6 +120,7 @@ struct World {
     for (int i = 0; i < hull.vertices.size(); ++i) shape->addPoint(hull.vertices[i], false);
     shape->recalcLocalAabb();
     shape->setMargin(btScalar(margin));
+    if (polyhedral) shape->initializePolyhedralFeatures();
     shapes.push_back(std::move(shape));
     return shapes.back().get();
   }
@@ -148,6 +150,10 @@ SettleResult settle(const std::vector<PhysicsBody>& bodies, const PhysicsOptions
   auto w = std::make_unique<World>();
   w->world.setGravity(btVector3(0, 0, btScalar(-9.81)));
   w->world.getSolverInfo().m_numIterations = 30;
+  if (options.polyhedral_contacts) {
+    w->polyhedral = true;
+    w->world.getDispatchInfo().m_enableSatConvex = true;
+  }
 
   // The table: a slab whose top face is z = 0 (a box's margin lies inside its extents).
   const double slab = 0.025;
@@ -164,7 +170,7 @@ SettleResult settle(const std::vector<PhysicsBody>& bodies, const PhysicsOptions
     // Collision shapes from the first simplified level (<= ~1000 triangles): contact queries
     // against a 4000-triangle bowl cost seconds per settle. The FCL check on the full meshes
     // (contact_check.hpp) rejects any scene where the simplification let them interpenetrate.
-    const Mesh& mesh = b.model->mesh_at_lod(1);
+    const Mesh& mesh = b.model->mesh_at_lod(!b.dynamic && b.model->support != Support::None ? 0 : 1);
     if (!b.dynamic && b.model->support != Support::None) {
       rigid[i] = w->add_body(w->mesh_shape(mesh, options.margin), 0, to_bt(b.table_from_object),
                              int(i), options.friction);

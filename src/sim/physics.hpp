@@ -31,6 +31,12 @@ struct PhysicsOptions {
   double friction = 0.7;
   double density = 400.0;          // kg/m^3
   Eigen::Vector2d table_half_extents{0.6, 0.4};  // table top, metres; its top is z = 0
+  // Convex hulls with polyhedral features (separating axes and face clipping, Bullet's
+  // initializePolyhedralFeatures): a flat face resting on a flat face gets a stable contact patch,
+  // so a can released 2 mm above a plate or a box stands on it instead of rocking off. The
+  // manipulation simulator (execute/sim_robot.hpp), the task suite and the task verdict use it;
+  // the benchmark data sets are generated without it (their scenes stay as published).
+  bool polyhedral_contacts = false;
 };
 
 struct PhysicsBody {
