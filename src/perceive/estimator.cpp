@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -84,6 +85,150 @@ uint64_t prefix_key(uint64_t seed, const Hypothesis& h, size_t len) {
   return k;
 }
 
+// The frame, detections and object count, before anything is computed.
+void check_inputs(const DepthImage& depth, const Camera& camera, const Catalog& catalog, std::vector<Detection>& detections,
+                  int n_objects) {
+  if (!(camera.fx > 0 && camera.fy > 0 && std::isfinite(camera.fx) && std::isfinite(camera.fy) &&
+        std::isfinite(camera.cx) && std::isfinite(camera.cy) && camera.width > 0 && camera.height > 0))
+    fail(SRP_E_INVALID_ARG, "camera: intrinsics must be finite with fx, fy > 0 and a positive size");
+  if (depth.width != camera.width || depth.height != camera.height || depth.size() != size_t(depth.width) * size_t(depth.height))
+    fail(SRP_E_INVALID_ARG, "depth: " + std::to_string(depth.width) + "x" + std::to_string(depth.height) +
+                                " does not match the camera's " + std::to_string(camera.width) + "x" + std::to_string(camera.height));
+  if (n_objects < 1 || n_objects > 64) fail(SRP_E_INVALID_ARG, "n_objects: must be in [1, 64] (got " + std::to_string(n_objects) + ")");
+  bool any_depth = false;
+  for (float z : depth.pixels) any_depth = any_depth || (z > 0 && std::isfinite(z));
+  if (!any_depth) fail(SRP_E_INVALID_ARG, "depth: the image has no valid depth pixel (all zero or not finite)");
+  if (detections.empty()) fail(SRP_E_INVALID_ARG, "detections: empty (nothing to estimate)");
+  validate_detections(detections, depth.width, depth.height, catalog);
+}
+
+// The table: given, else fitted to the depth when 3-DoF or the table background needs it. In
+// 6-DoF a frame without a plane is estimated without the table.
+std::optional<Pose> table_for(const DepthImage& depth, const Camera& camera, const EstimateOptions& options) {
+  std::optional<Pose> table = options.camera_from_table;
+  if (!table && (options.mode == PoseMode::ThreeDof || options.table_background)) {
+    TablePlaneOptions tpo;
+    tpo.seed = options.seed;
+    try {
+      table = fit_table_plane(depth, camera, tpo).camera_from_table;
+    } catch (const Error& e) {
+      if (options.mode == PoseMode::ThreeDof || e.code() != SRP_E_NO_SOLUTION) throw;
+    }
+  }
+  return table;
+}
+
+// Each object filter's settings: the options' fields, the hypothesis's iterations split over its
+// k_obj objects, and the table.
+FilterSettings filter_settings_for(const EstimateOptions& options, int k_obj, const std::optional<Pose>& table) {
+  FilterSettings fs;
+  fs.particles = options.particles;
+  fs.lambda = options.lambda;
+  fs.ess_fraction = options.ess_fraction;
+  fs.likelihood.truncation = float(options.truncation);
+  fs.roi_side = options.roi_side;
+  fs.coarse_roi_side = options.coarse_roi_side;
+  fs.coarse_fraction = options.coarse_fraction;
+  fs.coarse_lod = options.coarse_lod;
+  fs.fine_particles = options.fine_particles;
+  fs.fine_lod = options.fine_lod;
+  fs.backend = options.render_backend;
+  fs.full_frame = options.full_frame;
+  fs.turn_check = options.turn_check;
+  fs.table_support = options.table_support;
+  fs.min_box_span = options.min_box_span;
+  fs.iterations = std::max(1, options.iterations / k_obj);
+  if (table) fs.camera_from_table = *table;
+  fs.three_dof = options.mode == PoseMode::ThreeDof;
+  fs.free_height = fs.three_dof && options.free_height;
+  fs.table_background = table.has_value() && options.table_background;
+  return fs;
+}
+
+// The progress fraction's denominator: one unit per iteration of each distinct filter (ordered
+// prefix; shared between hypotheses) and per refinement round bound.
+double progress_total(const std::vector<Hypothesis>& hyps, const FilterSettings& fs, const RefinementSettings& refinement) {
+  std::set<std::vector<int>> prefixes;
+  for (const auto& h : hyps)
+    for (size_t k = 1; k <= h.size(); ++k) prefixes.insert(std::vector<int>(h.begin(), h.begin() + long(k)));
+  const double k_obj = double(hyps.front().size());
+  return double(prefixes.size()) * fs.iterations +
+         double(hyps.size()) * k_obj * refinement.sweeps * refinement_round_bound(refinement, fs.three_dof);
+}
+
+// The objects of hypothesis h in sequence, each filtered with the ones before it fixed; a prefix
+// already filtered for another hypothesis is taken from the cache. Fills objects and fixed (the
+// objects as render items, labelled by their index in h).
+void estimate_objects(const DepthImage& depth, const Camera& camera, const Catalog& catalog, EstimateResult& res,
+                      const Hypothesis& h, const FilterSettings& fs, const EstimateOptions& options, ThreadPool& pool,
+                      std::vector<FilterScratch>& scratch, const IterationHook& hook,
+                      std::map<std::vector<int>, ObjectEstimate>& cache, std::vector<SceneObject>& objects,
+                      std::vector<RenderItem>& fixed) {
+  for (size_t k = 0; k < h.size(); ++k) {
+    const Candidate& c = res.candidates[size_t(h[k])];
+    const std::vector<int> key(h.begin(), h.begin() + long(k + 1));
+    auto it = cache.find(key);
+    if (it == cache.end()) {
+      const ObjectEstimate est = filter_object(depth, camera, *catalog.find(c.object_id), c, fixed,
+                                               prefix_key(options.seed, h, k + 1), fs, pool, scratch, hook);
+      it = cache.emplace(key, est).first;
+      ++res.filters_run;
+    }
+    SceneObject so;
+    so.object_id = c.object_id;
+    so.camera_from_object = it->second.camera_from_object;
+    objects.push_back(so);
+    RenderItem item;
+    item.mesh = &catalog.find(c.object_id)->mesh_at_lod(options.fine_lod);
+    item.camera_from_object = so.camera_from_object.cast<float>();
+    item.label = int32_t(k);
+    fixed.push_back(item);
+  }
+}
+
+// Ranking: the whole hypothesis drawn over the union of all boxes gives its cost and
+// log-likelihood; each object is scored by the fraction of its visible rendered samples that land
+// within tau / 2 of an observed point.
+class HypothesisRanker {
+ public:
+  HypothesisRanker(const DepthImage& depth, const Camera& camera, const std::vector<Candidate>& candidates,
+                   const EstimateOptions& options, const FilterSettings& fs)
+      : options_(options), fs_(fs), rank_(make_rank_view(depth, camera, candidates, options.rank_side)),
+        depth_(rank_.size()), labels_(rank_.size()) {
+    lp_.truncation = float(options.truncation);
+  }
+
+  void rank(const std::vector<RenderItem>& fixed, HypothesisResult& hr) {
+    if (fs_.table_background)
+      plane_depth(rank_.camera, fs_.camera_from_table, depth_.data());
+    else
+      std::fill(depth_.begin(), depth_.end(), 0.f);
+    std::fill(labels_.begin(), labels_.end(), -1);
+    raster_.rasterize(rank_.camera, fixed.data(), fixed.size(), depth_.data(), labels_.data());
+    hr.cost = roi_cost(rank_, depth_.data(), lp_);
+    hr.log_likelihood = -options_.lambda * hr.cost;
+    const size_t n = hr.objects.size();
+    std::vector<double> seen(n, 0), good(n, 0);
+    for (size_t p = 0; p < rank_.size(); ++p) {
+      const int32_t l = labels_[p];
+      if (l < 0) continue;
+      seen[size_t(l)] += 1;
+      const float o = rank_.observed[p];
+      if (o > 0 && std::fabs(depth_[p] - o) * rank_.ray_norm[p] < 0.5f * lp_.truncation) good[size_t(l)] += 1;
+    }
+    for (size_t k = 0; k < n; ++k) hr.objects[k].score = seen[k] > 0 ? good[k] / seen[k] : 0.0;
+  }
+
+ private:
+  const EstimateOptions& options_;
+  const FilterSettings& fs_;
+  const RoiView rank_;
+  Rasterizer raster_;
+  std::vector<float> depth_;
+  std::vector<int32_t> labels_;
+  LikelihoodParams lp_;
+};
+
 }  // namespace
 
 EstimateOptions reference_estimate_options() {
@@ -102,69 +247,21 @@ EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, con
   using clock = std::chrono::steady_clock;
   const auto t_start = clock::now();
   check_options(options);
-  if (!(camera.fx > 0 && camera.fy > 0 && std::isfinite(camera.fx) && std::isfinite(camera.fy) &&
-        std::isfinite(camera.cx) && std::isfinite(camera.cy) && camera.width > 0 && camera.height > 0))
-    fail(SRP_E_INVALID_ARG, "camera: intrinsics must be finite with fx, fy > 0 and a positive size");
-  if (depth.width != camera.width || depth.height != camera.height || depth.size() != size_t(depth.width) * size_t(depth.height))
-    fail(SRP_E_INVALID_ARG, "depth: " + std::to_string(depth.width) + "x" + std::to_string(depth.height) +
-                                " does not match the camera's " + std::to_string(camera.width) + "x" + std::to_string(camera.height));
-  if (n_objects < 1 || n_objects > 64) fail(SRP_E_INVALID_ARG, "n_objects: must be in [1, 64] (got " + std::to_string(n_objects) + ")");
-  bool any_depth = false;
-  for (float z : depth.pixels) any_depth = any_depth || (z > 0 && std::isfinite(z));
-  if (!any_depth) fail(SRP_E_INVALID_ARG, "depth: the image has no valid depth pixel (all zero or not finite)");
-  if (detections.empty()) fail(SRP_E_INVALID_ARG, "detections: empty (nothing to estimate)");
-  validate_detections(detections, depth.width, depth.height, catalog);
+  check_inputs(depth, camera, catalog, detections, n_objects);
 
   EstimateResult res;
   res.candidates = make_candidates(detections);
   const std::vector<Hypothesis> hyps = enumerate_hypotheses(res.candidates, n_objects, options.max_hypotheses);
-
-  FilterSettings fs;
-  fs.particles = options.particles;
-  fs.lambda = options.lambda;
-  fs.ess_fraction = options.ess_fraction;
-  fs.likelihood.truncation = float(options.truncation);
-  fs.roi_side = options.roi_side;
-  fs.coarse_roi_side = options.coarse_roi_side;
-  fs.coarse_fraction = options.coarse_fraction;
-  fs.coarse_lod = options.coarse_lod;
-  fs.fine_particles = options.fine_particles;
-  fs.fine_lod = options.fine_lod;
-  fs.backend = options.render_backend;
-  fs.full_frame = options.full_frame;
-  fs.turn_check = options.turn_check;
-  fs.table_support = options.table_support;
-  fs.min_box_span = options.min_box_span;
   const int k_obj = int(hyps.front().size());
-  fs.iterations = std::max(1, options.iterations / k_obj);
-  std::optional<Pose> table = options.camera_from_table;
-  if (!table && (options.mode == PoseMode::ThreeDof || options.table_background)) {
-    TablePlaneOptions tpo;
-    tpo.seed = options.seed;
-    try {
-      table = fit_table_plane(depth, camera, tpo).camera_from_table;
-    } catch (const Error& e) {
-      if (options.mode == PoseMode::ThreeDof || e.code() != SRP_E_NO_SOLUTION) throw;
-    }
-  }
-  if (table) fs.camera_from_table = *table;
-  fs.three_dof = options.mode == PoseMode::ThreeDof;
-  fs.free_height = fs.three_dof && options.free_height;
-  fs.table_background = table.has_value() && options.table_background;
+  const std::optional<Pose> table = table_for(depth, camera, options);
+  const FilterSettings fs = filter_settings_for(options, k_obj, table);
   res.scene.camera = camera;
   res.scene.camera_from_table = table;
 
-  // Distinct filters (ordered prefixes) for the progress fraction and the sharing statistics.
-  std::set<std::vector<int>> prefixes;
-  for (const auto& h : hyps)
-    for (size_t k = 1; k <= h.size(); ++k) prefixes.insert(std::vector<int>(h.begin(), h.begin() + long(k)));
-  res.filters_needed_unshared = int(hyps.size()) * k_obj;
   RefinementSettings refinement;
   refinement.sweeps = options.refine_sweeps;
-  const double total_iters = double(prefixes.size()) * fs.iterations +
-                             double(hyps.size()) * k_obj * refinement.sweeps *
-                                 refinement_round_bound(refinement, fs.three_dof);  // a round counts as an iteration
-
+  res.filters_needed_unshared = int(hyps.size()) * k_obj;
+  const double total_iters = progress_total(hyps, fs, refinement);
   ThreadPool pool(options.threads);
   std::vector<FilterScratch> scratch(size_t(pool.size()));
   double iters_done = 0;
@@ -177,64 +274,20 @@ EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, con
   };
 
   std::map<std::vector<int>, ObjectEstimate> cache;
-  auto fine_mesh = [&](int object_id) -> const Mesh& { return catalog.find(object_id)->mesh_at_lod(options.fine_lod); };
-  const RoiView rank = make_rank_view(depth, camera, res.candidates, options.rank_side);
-  Rasterizer rank_raster;
-  std::vector<float> rank_depth(rank.size());
-  std::vector<int32_t> rank_labels(rank.size());
-  LikelihoodParams lp;
-  lp.truncation = float(options.truncation);
-
+  HypothesisRanker ranker(depth, camera, res.candidates, options, fs);
   for (const Hypothesis& h : hyps) {
     HypothesisResult hr;
     hr.candidates = h;
     std::vector<RenderItem> fixed;
     try {
-      for (size_t k = 0; k < h.size(); ++k) {
-        const Candidate& c = res.candidates[size_t(h[k])];
-        const std::vector<int> key(h.begin(), h.begin() + long(k + 1));
-        auto it = cache.find(key);
-        if (it == cache.end()) {
-          const ObjectEstimate est = filter_object(depth, camera, *catalog.find(c.object_id), c, fixed,
-                                                   prefix_key(options.seed, h, k + 1), fs, pool, scratch, hook);
-          it = cache.emplace(key, est).first;
-          ++res.filters_run;
-        }
-        SceneObject so;
-        so.object_id = c.object_id;
-        so.camera_from_object = it->second.camera_from_object;
-        hr.objects.push_back(so);
-        RenderItem item;
-        item.mesh = &fine_mesh(c.object_id);
-        item.camera_from_object = so.camera_from_object.cast<float>();
-        item.label = int32_t(k);
-        fixed.push_back(item);
-      }
+      estimate_objects(depth, camera, catalog, res, h, fs, options, pool, scratch, hook, cache, hr.objects, fixed);
       if (refine_scene(depth, camera, catalog, res.candidates, h, hr.objects, fs, refinement, pool, scratch, hook) > 0)
         for (size_t k = 0; k < h.size(); ++k) fixed[k].camera_from_object = hr.objects[k].camera_from_object.cast<float>();
     } catch (const TimeoutSignal&) {
       res.timed_out = true;
       break;
     }
-    // Rank: the whole hypothesis over the union of all boxes; score each object by the fraction of
-    // its visible rendered samples that land within tau / 2 of an observed point.
-    if (fs.table_background)
-      plane_depth(rank.camera, fs.camera_from_table, rank_depth.data());
-    else
-      std::fill(rank_depth.begin(), rank_depth.end(), 0.f);
-    std::fill(rank_labels.begin(), rank_labels.end(), -1);
-    rank_raster.rasterize(rank.camera, fixed.data(), fixed.size(), rank_depth.data(), rank_labels.data());
-    hr.cost = roi_cost(rank, rank_depth.data(), lp);
-    hr.log_likelihood = -options.lambda * hr.cost;
-    std::vector<double> seen(h.size(), 0), good(h.size(), 0);
-    for (size_t p = 0; p < rank.size(); ++p) {
-      const int32_t l = rank_labels[p];
-      if (l < 0) continue;
-      seen[size_t(l)] += 1;
-      const float o = rank.observed[p];
-      if (o > 0 && std::fabs(rank_depth[p] - o) * rank.ray_norm[p] < 0.5f * lp.truncation) good[size_t(l)] += 1;
-    }
-    for (size_t k = 0; k < h.size(); ++k) hr.objects[k].score = seen[k] > 0 ? good[k] / seen[k] : 0.0;
+    ranker.rank(fixed, hr);
     hr.complete = true;
     res.hypotheses.push_back(std::move(hr));
   }
