@@ -34,6 +34,7 @@ int main(int argc, char **argv) {
   section_estimate();
   section_detect();
   section_robot();
+  section_struct_size();
   free_fixtures();
   check_header_coverage();
   printf("c_abuse_test: %d passed, %d failed\n", g_passed, g_failed);

@@ -5,14 +5,18 @@
  * srp_perceive.h, srp_execute.h; include this one). C99-clean (compiles with -std=c99 -Wall
  * -Wextra -pedantic -Werror) and usable from C++.
  *
- * Conventions (see README "C ABI"):
+ * Conventions (see docs/c_api.md):
  *  - Every fallible call returns srp_status: SRP_OK (0) or a negative family code. On failure
  *    srp_last_error() holds a thread-local message naming the argument and what was wrong.
  *  - Handles are opaque; srp_X_destroy(NULL) is a no-op. On failure *out is set to NULL.
  *  - Inputs are borrowed for the duration of the call only. Pointers returned by getters stay valid
  *    until the handle they came from is destroyed.
  *  - Options structs start with uint32_t struct_size; fill them with srp_X_options_init(). A NULL
- *    options pointer means "all defaults". The library reads min(struct_size, sizeof) bytes.
+ *    options pointer means "all defaults". struct_size must be the size of a version of the struct
+ *    this library knows: its own, or an earlier header's, whose missing fields (fields are only
+ *    ever appended) get their defaults. A larger struct_size (a newer header's) is
+ *    SRP_E_INVALID_ARG, never read in part: a field the caller set there would be ignored. Out-
+ *    structs (srp_object_info, ...) carry struct_size the same way and are written only up to it.
  *  - Units: metres and radians. Poses are srp_pose: position p[3] (metres) and a unit quaternion
  *    q[4] in (w, x, y, z) order. A pose "a_from_b" maps coordinates in frame b to frame a.
  *  - Camera frame: OpenCV convention (x right, y down, z forward along the optical axis); pixel
@@ -174,7 +178,7 @@ typedef struct srp_catalog_options {
 
 SRP_API void srp_catalog_options_init(srp_catalog_options *options);
 
-/* Loads a catalog from `path`: a catalog JSON file (format in README "Catalog JSON") or a BOP
+/* Loads a catalog from `path`: a catalog JSON file (format in docs/c_api.md, "Catalog JSON") or a BOP
  * models folder holding models_info.json and obj_XXXXXX.ply (millimetres, converted to metres).
  * options may be NULL. Returns SRP_E_INVALID_ARG, SRP_E_NOT_FOUND, SRP_E_IO, SRP_E_FORMAT (the
  * message names the file and field), SRP_E_BACKEND (assimp). */
@@ -276,7 +280,7 @@ SRP_API srp_status srp_render(const srp_catalog *catalog, const srp_intrinsics *
 
 /* ---------------------------------------------------------------------------------------------
  * Scenes: which catalog objects are where. Made by hand (srp_scene_create), read from scene JSON
- * (README "Scene JSON"), or estimated by perception. A scene is used by one thread at a time;
+ * (docs/c_api.md, "Scene JSON"), or estimated by perception. A scene is used by one thread at a time;
  * distinct scenes are independent.
  * ------------------------------------------------------------------------------------------- */
 typedef struct srp_scene srp_scene;

@@ -167,5 +167,6 @@ void section_plan(void);
 void section_estimate(void);
 void section_detect(void);
 void section_robot(void);
+void section_struct_size(void);
 
 #endif

@@ -277,3 +277,41 @@ void section_render(void) {
   p.camera_from_object.p[2] = NAN;
   FAILS(srp_render(g.catalog, &g.k, &p, 1, &options, &g.out), SRP_E_INVALID_ARG, "p[2]");
 }
+
+/* ---- the struct_size contract (top of srp.h) ---------------------------------------------------- */
+/* A struct from a newer header than the library's (struct_size larger than the library's sizeof,
+ * the extra bytes zero as a newer _init() would leave them) is rejected, not read in part: a field
+ * the caller set there would otherwise be ignored without a word. The message names the size the
+ * library expects, and a rejected out-struct is left as the caller filled it. This library's own
+ * sizes are accepted, in and out. */
+void section_struct_size(void) {
+  struct {
+    srp_render_options options;
+    unsigned char newer[32];
+  } in;
+  struct {
+    srp_object_info info;
+    unsigned char newer[32];
+  } out;
+  char expected[32];
+  snprintf(expected, sizeof expected, "expected %u", (unsigned)sizeof(srp_render_options));
+
+  memset(&in, 0, sizeof in);
+  srp_render_options_init(&in.options);
+  OK(srp_render(g.catalog, &g.k, &g.placement, 1, &in.options, &g.out));
+  in.options.struct_size = (uint32_t)sizeof in;
+  FAILS(srp_render(g.catalog, &g.k, &g.placement, 1, &in.options, &g.out), SRP_E_INVALID_ARG, expected);
+  FAILS(srp_render(g.catalog, &g.k, &g.placement, 1, &in.options, &g.out), SRP_E_INVALID_ARG, "options->struct_size");
+
+  memset(&out, 0xAB, sizeof out);
+  out.info.struct_size = (uint32_t)sizeof out;
+  snprintf(expected, sizeof expected, "expected %u", (unsigned)sizeof(srp_object_info));
+  FAILS(srp_catalog_object_info(g.catalog, 0, &out.info), SRP_E_INVALID_ARG, expected);
+  CHECK(out.info.struct_size == (uint32_t)sizeof out);
+  CHECK(out.info.id == (int32_t)0xABABABAB);
+  CHECK(out.newer[0] == 0xAB && out.newer[sizeof out.newer - 1] == 0xAB);
+  out.info.struct_size = (uint32_t)sizeof out.info;
+  OK(srp_catalog_object_info(g.catalog, 0, &out.info));
+  CHECK(out.info.struct_size == (uint32_t)sizeof out.info);
+  CHECK(out.newer[0] == 0xAB); /* nothing written past the caller's struct_size */
+}
