@@ -82,6 +82,47 @@ Eigen::Vector3d rotation_axis(const Eigen::Matrix3d& r) {
   return aa.axis().normalized();
 }
 
+// A candidate symmetry axis through the bounding box's centre.
+struct Axis {
+  Eigen::Vector3d dir;
+  std::string name;
+};
+
+// The candidate axes: the model's own x, y, z (exact for models made aligned), then the principal
+// axes of the surface samples unless nearly parallel to one of them.
+std::vector<Axis> candidate_axes(const std::vector<Eigen::Vector3d>& samples) {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& p : samples) centroid += p;
+  centroid /= double(samples.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : samples) cov += (p - centroid) * (p - centroid).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(cov);
+  std::vector<Axis> axes;
+  const char* names[3] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) axes.push_back({Eigen::Vector3d::Unit(k), std::string("model ") + names[k]});
+  for (int k = 2; k >= 0; --k) {
+    const Eigen::Vector3d d = pca.eigenvectors().col(k).normalized();
+    bool parallel = false;
+    for (const auto& a : axes) parallel = parallel || std::fabs(a.dir.dot(d)) > std::cos(2.0 * kPi / 180);
+    if (!parallel) axes.push_back({d, "principal axis " + std::to_string(3 - k)});
+  }
+  return axes;
+}
+
+// The continuous axis from the last accepted turn about candidate direction `dir`: the axis of the
+// refined turn (robust to a slightly tilted principal axis), pointing along dir, and a point on
+// it: the turn's fixed line, (I - R) p = t off the axis (I - R + a a^T is invertible for a turn
+// that is not the identity), moved along it next to the box centre.
+void set_continuous_axis(const Pose& last, const Eigen::Vector3d& dir, const Eigen::Vector3d& centre, GeometricSymmetries& out) {
+  out.continuous = true;
+  out.axis = rotation_axis(last.linear());
+  if (out.axis.dot(dir) < 0) out.axis = -out.axis;
+  const Eigen::Matrix3d aa = out.axis * out.axis.transpose();
+  const Eigen::Vector3d t_off = last.translation() - aa * last.translation();
+  const Eigen::Vector3d p = (Eigen::Matrix3d::Identity() - last.linear() + aa).inverse() * t_off;
+  out.axis_point = p + out.axis * out.axis.dot(centre - p);
+}
+
 }  // namespace
 
 GeometricSymmetries find_geometric_symmetries(const Mesh& mesh, const SymmetrySearchOptions& options) {
@@ -96,29 +137,8 @@ GeometricSymmetries find_geometric_symmetries(const Mesh& mesh, const SymmetrySe
   const SurfaceDistance surface(mesh, options.tolerance, options.dense_samples);
   constexpr int kRefineSteps = 6;
 
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (const auto& p : samples) centroid += p;
-  centroid /= double(samples.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : samples) cov += (p - centroid) * (p - centroid).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(cov);
-
-  // Candidate axes through the bounding box's centre: the model's own x, y, z (exact for models
-  // made aligned), then the principal axes unless nearly parallel to one of them.
   const Eigen::Vector3d centre = mesh_bbox_centre(mesh);
-  struct Axis {
-    Eigen::Vector3d dir;
-    std::string name;
-  };
-  std::vector<Axis> axes;
-  const char* names[3] = {"x", "y", "z"};
-  for (int k = 0; k < 3; ++k) axes.push_back({Eigen::Vector3d::Unit(k), std::string("model ") + names[k]});
-  for (int k = 2; k >= 0; --k) {
-    const Eigen::Vector3d d = pca.eigenvectors().col(k).normalized();
-    bool parallel = false;
-    for (const auto& a : axes) parallel = parallel || std::fabs(a.dir.dot(d)) > std::cos(2.0 * kPi / 180);
-    if (!parallel) axes.push_back({d, "principal axis " + std::to_string(3 - k)});
-  }
+  const std::vector<Axis> axes = candidate_axes(samples);
 
   GeometricSymmetries out;
   auto test = [&](const std::string& name, const Pose& candidate) {
@@ -153,17 +173,8 @@ GeometricSymmetries find_geometric_symmetries(const Mesh& mesh, const SymmetrySe
       if (!all) break;
     }
     if (all) {
-      out.continuous = true;
-      // The axis of the refined turns (robust to a slightly tilted principal axis).
-      const Pose& last = out.tests.back().transform;
-      out.axis = rotation_axis(last.linear());
-      if (out.axis.dot(a.dir) < 0) out.axis = -out.axis;
-      // A point on the axis: the turn's fixed line, (I - R) p = t off the axis (I - R + a a^T is
-      // invertible for a turn that is not the identity), moved along it next to the box centre.
-      const Eigen::Matrix3d aa = out.axis * out.axis.transpose();
-      const Eigen::Vector3d t_off = last.translation() - aa * last.translation();
-      const Eigen::Vector3d p = (Eigen::Matrix3d::Identity() - last.linear() + aa).inverse() * t_off;
-      out.axis_point = p + out.axis * out.axis.dot(centre - p);
+      const Pose last = out.tests.back().transform;
+      set_continuous_axis(last, a.dir, centre, out);
       out.tests.push_back({"continuous about the " + a.name, last, worst, true});
       break;
     }
