@@ -72,7 +72,7 @@ else()
     list(APPEND SRP_FAST_MATH -mavx2 -mfma -mf16c)
   endif()
 endif()
-# ---- Sanitizers and fuzzing (README "Hardening") ---------------------------------------------
+# ---- Sanitizers and fuzzing (docs/testing.md) ---------------------------------------------
 if(SRP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SRP_FUZZ=ON needs clang (libFuzzer): configure with -DCMAKE_C_COMPILER=clang "
@@ -158,7 +158,7 @@ if(NOT EXISTS ${SRP_BUILD_DATA_DIR})
   file(CREATE_LINK ${CMAKE_SOURCE_DIR}/data ${SRP_BUILD_DATA_DIR} SYMBOLIC)
 endif()
 
-# ---- Install (README "Bindings and install") --------------------------------------------------
+# ---- Install (README "Bindings, CMake and pkg-config") ---------------------------------------
 # libsrp.so (SONAME libsrp.so.0, with the libsrp.so dev symlink), include/srp/srp.h, the CMake package
 # (find_package(srp CONFIG) -> srp::srp), srp.pc (its pkgdatadir: share/srp), the srp tool and
 # share/srp/data. libsrp.so links its dependencies privately and
@@ -219,7 +219,7 @@ if(SRP_BUILD_BASELINES)
   add_subdirectory(bench/baselines)
 endif()
 
-# ---- Sanitizer build with clang, fuzz targets (README "Hardening") -----------------------------
+# ---- Sanitizer build with clang, fuzz targets (docs/testing.md) -----------------------------
 if((SRP_SANITIZE OR SRP_TSAN) AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # clang links its sanitizer runtimes statically into executables only, so a sanitized shared
   # library has undefined __asan_*/__ubsan_*/__tsan_* references that the executable resolves:

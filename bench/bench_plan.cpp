@@ -1,6 +1,6 @@
 // Task-planning benchmark (JSON on stdout): random rearrangement problems with 4, 6, 10 and 20
 // objects — BFS vs A* (h_FF) time, expanded/generated nodes, plan length — and the time to build
-// the scene graph of a 20-object scene. Targets (issue 4): A* solves 20 objects in < 100 ms where BFS
+// the scene graph of a 20-object scene. Targets: A* solves 20 objects in < 100 ms where BFS
 // hits its node limit; the 20-object scene graph takes < 10 ms.
 #include "core/error.hpp"
 #include "scene/rearrange.hpp"

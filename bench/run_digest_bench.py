@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""DIGEST's accuracy and speed benchmark, one run, one JSON object (issue 5's grid):
+"""DIGEST's accuracy and speed benchmark, one run, one JSON object (the grid of docs/benchmarks.md):
 on household-3dof and clutter-6dof (generated with `srp gen --seed S` unless --work holds them)
 and the real ycbv-dev frames (../shared/data/ycbv-dev, skipped when absent), per set:
   - "default":   the fast default configuration on every image (GT visible boxes with the set's

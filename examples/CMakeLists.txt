@@ -1,4 +1,4 @@
-# The C examples (README "Examples"): short programs a user would copy, built as strict C99 against
+# The C examples (docs/testing.md, "Examples"): short programs a user would copy, built as strict C99 against
 # libsrp.so and its public header only, and run by ctest (tests/CMakeLists.txt), some under valgrind.
 set(SRP_EXAMPLES plan_between_scenes tray_setting_loop)
 find_package(PNG)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the libFuzzer targets (tests/fuzz/, README "Hardening") over their seed corpora.
+# Runs the libFuzzer targets (tests/fuzz/, docs/testing.md) over their seed corpora.
 #   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]     e.g. scripts/fuzz.sh 600 pddl mesh
 # SECONDS_PER_TARGET defaults to 60; TARGET is a name without the fuzz_ prefix (default: all).
 # BUILD_DIR picks the clang sanitizer build (default build-sanitize); it is configured and built

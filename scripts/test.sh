@@ -15,7 +15,7 @@ phase "build (Release)"
 phase "ctest (Release)"
 (cd "$root/build" && ctest --output-on-failure -j"$jobs" --timeout 900)
 
-# The sanitizer build is clang's (README "Hardening"): the same build gives ASan + UBSan (including
+# The sanitizer build is clang's (docs/testing.md): the same build gives ASan + UBSan (including
 # float-cast-overflow, which GCC's UBSan lacks) for every test and the libFuzzer targets.
 sanitize_build="${SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 phase "build (clang: ASan + UBSan + libFuzzer targets)"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ThreadSanitizer over the concurrency test (README "Hardening"), the last stage of scripts/test.sh.
+# ThreadSanitizer over the concurrency test (docs/testing.md), the last stage of scripts/test.sh.
 # Builds only what test_concurrency needs (the library and the test), with clang and
 # -DSRP_TSAN=ON, in build-tsan (BUILD_DIR overrides), then runs it. Exits non-zero on a race.
 set -euo pipefail

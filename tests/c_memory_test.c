@@ -1,4 +1,4 @@
-/* Memory stays bounded over a long run (README "Hardening"): 100 frames, each rendered with
+/* Memory stays bounded over a long run (docs/testing.md): 100 frames, each rendered with
  * srp_render from a different two-object scene, estimated (srp_estimate, a small budget), written
  * as JSON, everything destroyed again. The heap in use (glibc's mallinfo2, all arenas)
  * and the resident set (/proc/self/statm) after frame 10 and after frame 100 must agree within a

@@ -1,4 +1,4 @@
-// Concurrency and determinism through the C ABI (README "Hardening"): distinct handles (scenes,
+// Concurrency and determinism through the C ABI (docs/testing.md): distinct handles (scenes,
 // graphs, plans, renders, small estimates) used from several std::threads at once give exactly the
 // serial results; a shared catalog and a shared domain are read concurrently; srp_last_error() is
 // per thread; progress callbacks run on the calling thread; the log sink takes messages from many

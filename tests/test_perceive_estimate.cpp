@@ -62,10 +62,9 @@ void single_object_check(PoseMode mode, std::vector<int> ids) {
 // the mug's yaw, which hangs on its thin handle and is often missed from a uniform SO(3) start.
 TEST(PerceiveEstimate, SingleObjectSixDofWithinMillimetres) { single_object_check(PoseMode::SixDof, {7, 5}); }
 // 3-DoF: the box (its yaw fixed up to its half-turn), the can, and the mug, whose yaw hangs on its
-// thin handle: the yaws that hide the handle behind the body are a deep local optimum (d 0.0020
-// against the true yaw's 0.0011, which rises above 0.0028 within 4 degrees), which the filter alone
-// left in 9 of 10 seeds; the scene refinement's yaw turns about the body find it (10 of 10 seeds,
-// session 10 note).
+// thin handle: the yaws that hide the handle behind the body are a deep local optimum and the true
+// yaw's basin is a few degrees wide, which the filter alone rarely reaches; the scene refinement's
+// yaw turns about the body find it (scene_refinement.hpp).
 TEST(PerceiveEstimate, SingleObjectThreeDofWithinMillimetres) { single_object_check(PoseMode::ThreeDof, {7, 6, 4}); }
 
 }  // namespace
@@ -106,10 +105,10 @@ void clutter_check(PoseMode mode) {
     good += e.translation < 0.02 && e.rotation < 20 * kDeg;
   }
   std::printf("%d of 4 within 2 cm / 20 deg, %.2f s\n", good, secs);
-  // 3-DoF: 4 of 4 in Release. 6-DoF: 4 of 4 in Release since the scene refinement's 6-DoF yaw
-  // turns (session 11; before them the mug was 94-127 degrees off, its handle hidden behind its
-  // body); the sanitizer build's different optimisation gives different particle trajectories, so
-  // the assertion leaves one miss to either mode.
+  // Release finds 4 of 4 in either mode (in 6-DoF the mug's yaw needs the scene refinement's yaw
+  // turns: without them its handle stays hidden behind its body); the sanitizer build's different
+  // optimisation gives different particle trajectories, so the assertion leaves one miss to either
+  // mode.
   EXPECT_GE(good, 3);
 }
 

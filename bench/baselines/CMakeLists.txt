@@ -1,4 +1,4 @@
-# The paper's baselines (README "Baselines"): srp_baseline, built with -DSRP_BUILD_BASELINES=ON.
+# The paper's baselines (docs/benchmarks.md, "Baselines"): srp_baseline, built with -DSRP_BUILD_BASELINES=ON.
 # Needs PCL 1.13 (libpcl-dev: scripts/install-deps.sh --baselines) and OpenCV's surface_matching
 # (libopencv-contrib-dev). Only the PCL components used are linked: PCL_LIBRARIES of a wider
 # find_package could drag VTK and libGL in (libGL before OSMesa breaks the renderer).

@@ -66,7 +66,7 @@ typedef struct srp_estimate_options {
    * way, is 625 x 400, OSMesa, full_frame 1: tens of times slower, kept to measure against. */
   srp_render_backend renderer;
   int32_t full_frame;
-  /* Checks and priors of each object's filter (appended fields; README "DIGEST configurations"):
+  /* Checks and priors of each object's filter (appended fields; docs/digest.md):
    * turn_check 1 (default) or 0: at the end of a 6-DoF object filter its pose's turns about the
    * object's axes in 30 degree steps are judged on a wider region of interest;
    * table_support 1 (default) or 0: with the table known, a pose sunk into it by more than 1.5 cm

@@ -55,26 +55,23 @@ struct EstimateOptions {
   double coarse_fraction = 0.5;    // of each object's iterations at the coarse level
   int coarse_lod = 1;              // mesh level of the coarse stage (ObjectModel::mesh_at_lod)
   // Particles of the fine stage: the coarse stage's cloud is resampled down to this many at the
-  // switch (0 = particles; more than particles means particles). The default's 250 of 625 cost no
-  // accuracy on household-3dof, clutter-6dof and ycbv-dev (two seeds each) and took the median
-  // from 3.54 to 2.16 s per clutter-6dof image (README "DIGEST configurations").
+  // switch (0 = particles; more than particles means particles). The fine stage refines a cloud
+  // the coarse stage has already concentrated, so it needs fewer particles for the same accuracy
+  // (docs/benchmarks.md, "Configurations").
   int fine_particles = 250;
   int fine_lod = 1;                // mesh level of the fine stage and of the fixed objects
   // 6-DoF: at the end of each object's filter, its pose turned about its axes in 30° steps is
-  // judged on a wider ROI (particle_filter.hpp). On ycbv-dev's 60 frames it took recall within
-  // 2 cm / 20° (geometric symmetries) from 73.8 / 73.5 / 66.9 % to 76.9 / 79.2 / 73.5 % (seeds
-  // 1 / 2 / 3) for 1-3 % more time (README "Symmetries").
+  // judged on a wider ROI (particle_filter.hpp): the filter's own ROI cannot see a part that a
+  // turned pose swings outside the detection box.
   bool turn_check = true;
   // Priors of the filter's cost (particle_filter.hpp, FilterSettings). table_support: with the
-  // table known, a pose sunk into it by more than 1.5 cm pays for the excess. On clutter-6dof it
-  // took recall within 2 cm / 20° from 0.611 / 0.667 to 0.708 / 0.681 (seeds 1 / 2: upside-down
-  // bowls, trays and mugs sunk into the table), on ycbv-dev (60 frames, geometric symmetries) from
-  // 76.9 / 79.2 / 73.5 % to 76.2 / 74.6 / 78.5 % (seeds 1 / 2 / 3; mean 76.5 -> 76.4 %).
+  // table known, a pose sunk into it by more than 1.5 cm pays for the excess (an upside-down bowl,
+  // tray or mug sunk into the table can show what the upright one shows).
   // min_box_span (0 = off, the default): a pose whose silhouette reaches less than this fraction of
-  // its detection box's rows or columns pays up to tau. At 0.8 clutter-6dof reaches 0.792 / 0.806,
-  // but ycbv-dev drops to 74.2 / 71.5 / 76.5 % (mugs and bananas), so it is not the default
-  // (README "DIGEST configurations"); since session 11 the scene refinement's resting starts find
-  // the trays and plates without it (clutter-6dof 0.986 / 1.000).
+  // its detection box's rows or columns pays up to tau. It helps flat objects that escape their
+  // box (plates, trays) but costs objects whose silhouette truly leaves part of the box empty
+  // (mugs, bananas), and the scene refinement's resting starts find the flat objects without it,
+  // so it is off (docs/benchmarks.md, "Configurations").
   bool table_support = true;
   double min_box_span = 0.0;
   // Scene refinement (scene_refinement.hpp): after each hypothesis's sequence, every object

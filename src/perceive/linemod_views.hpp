@@ -1,6 +1,6 @@
 // The views a LINEMOD template set is rendered from, and the rendering of one view.
 //
-// View sampling (documented in README "C API" / srp_detector_options):
+// View sampling (documented in srp_perceive.h, srp_detector_options):
 //   - viewpoints: `view_points` directions on the whole sphere around the object (a Fibonacci
 //     spiral: z_i = 1 - (2i + 1) / N, azimuth i * 137.5 deg), the camera looking at the centre of
 //     the object's bounding box, its image "up" as close to the object's +z as the direction allows;

@@ -26,7 +26,8 @@
 // ROI (the box grown by 30 % instead of 10 %, 128 px). The filter's ROI leaves out what the
 // detection box does not show, so a pose that swings a part outside it pays nothing there; the
 // wider ROI sees that part against the observed table. The same alternatives tried inside the
-// filter (quarter-turns in the flip test) lost more than they gained (README "Symmetries").
+// filter (quarter-turns in the flip test) cost more than they gain: there a turned pose can hide a
+// part outside the ROI at no cost (docs/digest.md, "Turn check").
 // Two priors join d wherever it is computed (the filter, the flip test, the turn check), because
 // on their own the depth pixels let flat and thin-walled objects hide:
 //  - table support (with the table known): a pose sunk into the table by more than a tolerance
@@ -107,8 +108,8 @@ struct FilterSettings {
   // lie below the plane fitted to its depth (the table around each object agrees with the plane
   // within 2 mm, so it is the objects' depth that sits about a centimetre deeper). The weight is
   // gentle on purpose: at 1.0 a 400 mm tray tilted by 10° at the start pays more than a pose that
-  // draws nothing in the ROI, and the cloud escapes there (clutter-6dof seed 1: 0.639 against 0.708
-  // at 0.2; 0.1 and 0.5 gave 0.653 / 0.694 and 0.653 / 0.708 on seeds 1 / 2).
+  // draws nothing in the ROI, and the cloud escapes there (the weights compared: docs/benchmarks.md,
+  // "Configurations").
   bool table_support = true;
   double table_sink_tolerance = 0.015;  // metres
   double table_sink_weight = 0.2;       // added to d (metres) per metre sunk beyond the tolerance

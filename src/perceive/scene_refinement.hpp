@@ -3,11 +3,10 @@
 //
 // Why: the sequence fixes only the objects before it. An object estimated before the one standing
 // in front of it sees that occluder's pixels as unexplained, and a pose that covers some of them
-// with its own surface wins. ycbv-dev scene 2, image 1: the wood block, estimated first, settles
-// 3 cm towards the objects in front of it (17 of 20 frames with seed 1). On its wide ROI, with the
-// other objects at their true poses, its true pose has d = 0.0042 against 0.0058 for that
-// estimate; with the table alone, 0.0090 against 0.0087. The paper's order (by detection
-// confidence) stays; this is the local refinement on the same d that issue 5 allows.
+// with its own surface wins (a YCB-V wood block estimated first settles a few centimetres towards
+// the objects in front of it). With the other objects at their poses, d prefers the true pose
+// again; with the table alone it does not. The paper's order (by detection confidence) stays; this
+// is a local refinement on the same d.
 //
 // How: for each object in the hypothesis's order (a sweep; `sweeps` of them), its ROI is the
 // detection box grown by `margin` (the turn check's wide ROI, the neighbours' parts included)
@@ -24,8 +23,8 @@
 // grid, and only the search shows it: its d before the search is no better than the others');
 // in 6-DoF with the table known, the same turns about the table normal for an object without a
 // continuous symmetry, those whose d is within `six_dof_yaw_ratio` of the pose's (a mug's every
-// turn: its body looks the same; the true yaw's start, its handle not quite in place, had 1.6-2
-// times the d of the pose in the 6-DoF clutter test; a box turned side-on costs more), and the
+// turn: its body looks the same, and the true yaw's start, its handle not quite in place, can
+// have about twice the d of the pose; a box turned side-on costs more), and the
 // object resting on the table on each face of its box, its box centre on the ray through the
 // detection box's centre, turned about the table normal in steps of 360° / `resting_yaw_steps`,
 // of which the `resting_kept` with the lowest d start (a tray

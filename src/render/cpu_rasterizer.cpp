@@ -27,11 +27,8 @@
 //     tiles of 8 pixels shaped to the box (1x8 to 8x1: the tall, narrow boxes of cylinder sides
 //     take 2-8 rows per step), with the pixels near an edge decided in double so that coverage
 //     stays exact.
-// Vertex data is fetched with plain loads, not vgather (slower on the AMD EPYC measured). History
-// at 160x120 on the 5 000-triangle sphere of bench_render (thread CPU time, loaded 2-core machine):
-// scalar setup 69 us, + batch culling ~65, + small-box lanes ~58, + SIMD projection ~48; + the
-// float culling pass ~42, + loads instead of gathers ~32 us. The float kernel (session 9) took
-// DIGEST's median on clutter-6dof from 1.57 to 1.22 s per image (README "DIGEST configurations").
+// Vertex data is fetched with plain loads, not vgather, which is slower on the AMD EPYC cores this
+// runs on. What each of these steps is worth: docs/benchmarks.md, "Rendering".
 #include "render/cpu_rasterizer.hpp"
 
 #include "render/triangle_raster.hpp"
@@ -245,7 +242,7 @@ inline void load_triangles8(const int32_t* p, __m256i& i0, __m256i& i1, __m256i&
 }
 
 // Corner c of 8 packed triangles at p: the float (u, v) pairs of their vertices, as u and v
-// vectors. Plain 64-bit loads beat vgatherdpd here (measured: 3-4 us of 39 per 160x120 render);
+// vectors. Plain 64-bit loads beat vgatherdpd here (bench_render at 160x120);
 // loading triangles (0, 1, 4, 5) and (2, 3, 6, 7) makes the in-lane shuffles return natural order.
 inline void load_uv8(const double* uv, const int32_t* p, int c, __m256& u, __m256& v) {
   const auto at = [&](int k) { return uv[p[3 * k + c]]; };
@@ -472,10 +469,9 @@ CpuRenderer::~CpuRenderer() = default;
 // When to wake the pool. Bands split the per-pixel work, but each band re-runs the exact pass's
 // tests over every survivor of the culling, and waking a worker costs ~10 us on a quiet machine,
 // far more on a busy one. So only images of at least kParallelMinPixels whose survivors are few
-// next to their pixels (<= 1 per kParallelPixelsPerSurvivor) are banded. Measured on a loaded
-// 2-core machine (bench_render, 2 threads vs 1): 160x120 and 320x240 renders were slower for
-// every mesh; at 640x480 the LM-O driller (25 306 triangles, 9 719 survivors) was 30 % slower,
-// the 5 000-triangle sphere (2 198 survivors) 5-10 %, the 1 000- and 300-triangle meshes 0-7 %.
+// next to their pixels (<= 1 per kParallelPixelsPerSurvivor) are banded: on 2 cores, banding
+// slows every render below 640x480 and, at 640x480, every mesh with many survivors
+// (bench_render, 2 threads against 1; docs/benchmarks.md, "Rendering").
 constexpr int64_t kParallelMinPixels = 150000;
 constexpr int64_t kParallelPixelsPerSurvivor = 64;
 

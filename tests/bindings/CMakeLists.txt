@@ -1,4 +1,4 @@
-# Bindings and install tests (README "Bindings and install"):
+# Bindings and install tests (README "Bindings, CMake and pkg-config"):
 #   bindings_drift     include/srp/srp.h against the Python and Rust declarations (stdlib Python)
 #   install_consumer   cmake --install into a scratch prefix + a separate C consumer (CMake, pkg-config)
 #   python_bindings    the pytest suite of bindings/python on this build's libsrp.so (skips without

@@ -1,5 +1,5 @@
 # The C examples run as a user would run them (run_examples.py checks what they print); under
-# valgrind too where it is installed and the build is not sanitized (README "Hardening").
+# valgrind too where it is installed and the build is not sanitized (docs/testing.md).
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 find_program(VALGRIND valgrind)
 set(run ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_examples.py)

@@ -1,4 +1,4 @@
-# libFuzzer targets (SRP_FUZZ=ON, clang only; README "Hardening"): one per parser of outside input.
+# libFuzzer targets (SRP_FUZZ=ON, clang only; docs/testing.md): one per parser of outside input.
 # They link the library built with -fsanitize=fuzzer-no-link,address,undefined (top CMakeLists.txt)
 # and add libFuzzer's main. fuzz_seeds writes their seed corpora into build/fuzz-corpus/<name>/ at
 # build time from the bundled data; scripts/test.sh runs each for a few seconds, scripts/fuzz.sh longer.

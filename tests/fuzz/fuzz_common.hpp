@@ -1,4 +1,4 @@
-// Shared helpers of the libFuzzer targets (README "Hardening"). A target feeds its input to one
+// Shared helpers of the libFuzzer targets (docs/testing.md). A target feeds its input to one
 // parser of outside input; the oracle is: no crash, no sanitizer report, and no exception other than
 // srp::Error (anything else would reach the C boundary as SRP_E_INTERNAL, "a bug").
 #pragma once

@@ -1,7 +1,7 @@
 //! Raw FFI declarations of libsrp's C ABI, one to one with `include/srp/srp.h`.
 //!
 //! Everything here is `unsafe` to call and follows the header's rules (see its comments and the
-//! README "C ABI"): statuses are `srp_status` (0 = `SRP_OK`), handles are opaque pointers freed
+//! docs/c_api.md): statuses are `srp_status` (0 = `SRP_OK`), handles are opaque pointers freed
 //! with their `srp_X_destroy`, options structs start with `struct_size` and are filled by
 //! `srp_X_options_init`. Struct layouts are checked against the C compiler's by generated tests
 //! (build.rs); `scripts/check_bindings.py` checks names, argument lists and fields against the
