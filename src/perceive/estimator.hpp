@@ -57,7 +57,7 @@ struct EstimateOptions {
   // Particles of the fine stage: the coarse stage's cloud is resampled down to this many at the
   // switch (0 = particles; more than particles means particles). The fine stage refines a cloud
   // the coarse stage has already concentrated, so it needs fewer particles for the same accuracy
-  // (docs/benchmarks.md, "Configurations").
+  // (docs/digest.md, "The fast default").
   int fine_particles = 250;
   int fine_lod = 1;                // mesh level of the fine stage and of the fixed objects
   // 6-DoF: at the end of each object's filter, its pose turned about its axes in 30° steps is
@@ -71,7 +71,7 @@ struct EstimateOptions {
   // its detection box's rows or columns pays up to tau. It helps flat objects that escape their
   // box (plates, trays) but costs objects whose silhouette truly leaves part of the box empty
   // (mugs, bananas), and the scene refinement's resting starts find the flat objects without it,
-  // so it is off (docs/benchmarks.md, "Configurations").
+  // so it is off (docs/digest.md, "Box span").
   bool table_support = true;
   double min_box_span = 0.0;
   // Scene refinement (scene_refinement.hpp): after each hypothesis's sequence, every object

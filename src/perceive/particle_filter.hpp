@@ -108,8 +108,8 @@ struct FilterSettings {
   // lie below the plane fitted to its depth (the table around each object agrees with the plane
   // within 2 mm, so it is the objects' depth that sits about a centimetre deeper). The weight is
   // gentle on purpose: at 1.0 a 400 mm tray tilted by 10° at the start pays more than a pose that
-  // draws nothing in the ROI, and the cloud escapes there (the weights compared: docs/benchmarks.md,
-  // "Configurations").
+  // draws nothing in the ROI, and the cloud escapes there (docs/digest.md, "Table support": why
+  // the prior exists at all).
   bool table_support = true;
   double table_sink_tolerance = 0.015;  // metres
   double table_sink_weight = 0.2;       // added to d (metres) per metre sunk beyond the tolerance
