@@ -1,22 +1,18 @@
 /*
- * libsrp — Semantic Robot Programming with DIGEST perception.
- *
- * The whole public C ABI: this header and the sub-headers it includes at its end (srp_plan.h,
- * srp_perceive.h, srp_execute.h; include this one). C99-clean (compiles with -std=c99 -Wall
- * -Wextra -pedantic -Werror) and usable from C++.
- *
- * Conventions (see docs/c_api.md):
+ * libsrp — Semantic Robot Programming with DIGEST perception. The whole public C ABI: this header
+ * and the sub-headers it includes at its end (srp_plan.h, srp_perceive.h, srp_execute.h; include
+ * this one). C99-clean (-std=c99 -Wall -Wextra -pedantic -Werror) and usable from C++.
+ * Conventions (docs/c_api.md):
  *  - Every fallible call returns srp_status: SRP_OK (0) or a negative family code. On failure
  *    srp_last_error() holds a thread-local message naming the argument and what was wrong.
- *  - Handles are opaque; srp_X_destroy(NULL) is a no-op. On failure *out is set to NULL.
- *  - Inputs are borrowed for the duration of the call only. Pointers returned by getters stay valid
- *    until the handle they came from is destroyed.
+ *  - Handles are opaque; srp_X_destroy(NULL) is a no-op. On failure *out is set to NULL. Inputs
+ *    are borrowed for the call only; pointers returned by getters live as long as their handle.
  *  - Options structs start with uint32_t struct_size; fill them with srp_X_options_init(). A NULL
  *    options pointer means "all defaults". struct_size must be the size of a version of the struct
- *    this library knows: its own, or an earlier header's, whose missing fields (fields are only
- *    ever appended) get their defaults. A larger struct_size (a newer header's) is
- *    SRP_E_INVALID_ARG, never read in part: a field the caller set there would be ignored. Out-
- *    structs (srp_object_info, ...) carry struct_size the same way and are written only up to it.
+ *    this library knows (its own, or an earlier header's: the fields it lacks, only ever appended,
+ *    get their defaults); a larger one, from a newer header, is SRP_E_INVALID_ARG, never read in
+ *    part, since a field the caller set there would be ignored. Out-structs (srp_object_info, ...)
+ *    carry struct_size the same way and are written only up to it.
  *  - Units: metres and radians. Poses are srp_pose: position p[3] (metres) and a unit quaternion
  *    q[4] in (w, x, y, z) order. A pose "a_from_b" maps coordinates in frame b to frame a.
  *  - Camera frame: OpenCV convention (x right, y down, z forward along the optical axis); pixel

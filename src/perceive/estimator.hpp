@@ -62,11 +62,14 @@ struct EstimateOptions {
   int fine_lod = 1;                // mesh level of the fine stage and of the fixed objects
   // 6-DoF: at the end of each object's filter, its pose turned about its axes in 30° steps is
   // judged on a wider ROI (particle_filter.hpp): the filter's own ROI cannot see a part that a
-  // turned pose swings outside the detection box.
+  // turned pose swings outside the detection box, so there a wrong turn can cost less than the
+  // right pose (docs/digest.md, "Turn check").
   bool turn_check = true;
   // Priors of the filter's cost (particle_filter.hpp, FilterSettings). table_support: with the
-  // table known, a pose sunk into it by more than 1.5 cm pays for the excess (an upside-down bowl,
-  // tray or mug sunk into the table can show what the upright one shows).
+  // table known, a pose sunk into it by more than 1.5 cm pays for the excess: seen from above, an
+  // upside-down bowl, tray or mug sunk into the table by its height shows its flat base where the
+  // upright one shows its floor, and the table hides the rest, so depth alone cannot tell them
+  // apart (docs/digest.md, "Table support").
   // min_box_span (0 = off, the default): a pose whose silhouette reaches less than this fraction of
   // its detection box's rows or columns pays up to tau. It helps flat objects that escape their
   // box (plates, trays) but costs objects whose silhouette truly leaves part of the box empty

@@ -26,8 +26,7 @@
 // ROI (the box grown by 30 % instead of 10 %, 128 px). The filter's ROI leaves out what the
 // detection box does not show, so a pose that swings a part outside it pays nothing there; the
 // wider ROI sees that part against the observed table. The same alternatives tried inside the
-// filter (quarter-turns in the flip test) cost more than they gain: there a turned pose can hide a
-// part outside the ROI at no cost (docs/digest.md, "Turn check").
+// filter (quarter-turns in the flip test) cost more than they gain (docs/digest.md, "Turn check").
 // Two priors join d wherever it is computed (the filter, the flip test, the turn check), because
 // on their own the depth pixels let flat and thin-walled objects hide:
 //  - table support (with the table known): a pose sunk into the table by more than a tolerance

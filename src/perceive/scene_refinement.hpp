@@ -6,7 +6,8 @@
 // with its own surface wins (a YCB-V wood block estimated first settles a few centimetres towards
 // the objects in front of it). With the other objects at their poses, d prefers the true pose
 // again; with the table alone it does not. The paper's order (by detection confidence) stays; this
-// is a local refinement on the same d.
+// is a local refinement on the same d, so it can only move an object to a pose the likelihood
+// prefers.
 //
 // How: for each object in the hypothesis's order (a sweep; `sweeps` of them), its ROI is the
 // detection box grown by `margin` (the turn check's wide ROI, the neighbours' parts included)
