@@ -33,11 +33,16 @@ add_test(NAME header_c99
 add_test(NAME header_cxx17
   COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -Wall -Wextra -pedantic -Werror -fsyntax-only
           -I${CMAKE_SOURCE_DIR}/include -x c++ ${CMAKE_SOURCE_DIR}/include/srp/srp.h)
+# The README's C tour compiles against the headers as they are.
+add_test(NAME readme_c_tour
+  COMMAND ${CMAKE_COMMAND} -DREADME=${CMAKE_SOURCE_DIR}/README.md -DINCLUDE=${CMAKE_SOURCE_DIR}/include
+          -DCC=${CMAKE_C_COMPILER} -DOUT=${CMAKE_BINARY_DIR}/test-work/readme_c_tour.c
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_tour.cmake)
 # libsrp.so exports nothing but srp_* symbols.
 add_test(NAME exported_symbols
   COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:srp> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
 
-# ---- Hardening (README "Hardening"): the C ABI abuse suite reads the header it must cover. ----
+# ---- Hardening (docs/testing.md): the C ABI abuse suite reads the header it must cover. ----
 if(TARGET c_abuse_test)
   file(GLOB SRP_ABUSE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/abuse/*.c)
   target_sources(c_abuse_test PRIVATE ${SRP_ABUSE_SOURCES})
@@ -56,7 +61,7 @@ if(TARGET test_concurrency)
   target_link_libraries(test_concurrency PRIVATE srp)
 endif()
 
-# ---- Bindings and install (README "Bindings and install"): tests/bindings/CMakeLists.txt -------
+# ---- Bindings and install (docs/c_api.md, README): tests/bindings/CMakeLists.txt -------
 add_subdirectory(bindings)
 
 # ---- Motion: the C motion test reads the bundled robot and tray scenes. ----
