@@ -114,6 +114,24 @@ BopGtInfo gt_info(const LabelImage& all, const std::vector<int32_t>& solo, const
   return info;
 }
 
+// The GT scene graph of one image (the same for every image of a scene): each instance's supporter
+// (an instance index, or "table") and relation.
+json scene_graph_json(const GeneratedScene& scene) {
+  json graph = json::array();
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const PlacedObject& o = scene.objects[i];
+    json e = {{"inst", i}, {"obj_id", o.object_id}, {"relation", o.relation}};
+    if (o.parent < 0) {
+      e["parent"] = "table";
+    } else {
+      e["parent"] = o.parent;
+      e["parent_obj_id"] = scene.objects[size_t(o.parent)].object_id;
+    }
+    graph.push_back(e);
+  }
+  return graph;
+}
+
 }  // namespace
 
 void write_bop_models(const Catalog& catalog, const std::string& models_dir) {
@@ -151,10 +169,8 @@ DatasetSummary write_dataset(const Catalog& catalog, const DatasetSpec& spec, ui
   make_dirs(root / "test");
   write_bop_models(catalog, (root / "models").string());
   const Camera& K = spec.camera.intrinsics;
-  {
-    json cam = {{"cx", K.cx}, {"cy", K.cy}, {"fx", K.fx}, {"fy", K.fy}, {"width", K.width}, {"height", K.height}, {"depth_scale", 1.0}};
-    write_text((root / "camera.json").string(), cam.dump(2) + "\n");
-  }
+  const json cam = {{"cx", K.cx}, {"cy", K.cy}, {"fx", K.fx}, {"fy", K.fy}, {"width", K.width}, {"height", K.height}, {"depth_scale", 1.0}};
+  write_text((root / "camera.json").string(), cam.dump(2) + "\n");
 
   std::vector<int> catalog_ids;
   for (const auto& o : catalog.objects) catalog_ids.push_back(o.id);
@@ -223,19 +239,7 @@ DatasetSummary write_dataset(const Catalog& catalog, const DatasetSpec& spec, ui
       cam.camera_from_world = camera_from_table;
       cameras[im] = cam;
 
-      json graph = json::array();
-      for (size_t i = 0; i < scene.objects.size(); ++i) {
-        const PlacedObject& o = scene.objects[i];
-        json e = {{"inst", i}, {"obj_id", o.object_id}, {"relation", o.relation}};
-        if (o.parent < 0) {
-          e["parent"] = "table";
-        } else {
-          e["parent"] = o.parent;
-          e["parent_obj_id"] = scene.objects[size_t(o.parent)].object_id;
-        }
-        graph.push_back(e);
-      }
-      graph_text += std::string(im ? ",\n  " : "\n  ") + "\"" + std::to_string(im) + "\": " + graph.dump();
+      graph_text += std::string(im ? ",\n  " : "\n  ") + "\"" + std::to_string(im) + "\": " + scene_graph_json(scene).dump();
       ++summary.images;
       summary.instances += int(scene.objects.size());
     }
