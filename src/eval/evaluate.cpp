@@ -175,6 +175,129 @@ Targets read_targets(const std::string& path) {
   return t;
 }
 
+// The results' row indices per (scene, image), each row checked against the dataset (the message
+// names the CSV line).
+std::map<std::pair<int, int>, std::vector<size_t>> results_by_image(const std::vector<BopResult>& results,
+                                                                     const std::string& results_csv,
+                                                                     const std::string& dataset_dir,
+                                                                     const DatasetImages& loaded, const Catalog& catalog) {
+  const std::vector<int> lines = csv_row_lines(results_csv);
+  std::map<std::pair<int, int>, std::vector<size_t>> by_image;
+  for (size_t r = 0; r < results.size(); ++r) {
+    const BopResult& res = results[r];
+    const std::string where = results_csv + ":" + std::to_string(r < lines.size() ? lines[r] : 0) + ": ";
+    if (!std::binary_search(loaded.scene_ids.begin(), loaded.scene_ids.end(), res.scene_id))
+      fail(SRP_E_INVALID_ARG, where + "scene_id: " + std::to_string(res.scene_id) + " is not a scene of " + dataset_dir);
+    if (!loaded.images.count({res.scene_id, res.im_id}))
+      fail(SRP_E_INVALID_ARG, where + "im_id: " + std::to_string(res.im_id) + " is not an image of scene " + std::to_string(res.scene_id));
+    if (!catalog.find(res.obj_id))
+      fail(SRP_E_INVALID_ARG, where + "obj_id: " + std::to_string(res.obj_id) + " is not in the dataset's models_info.json");
+    by_image[{res.scene_id, res.im_id}].push_back(r);
+  }
+  return by_image;
+}
+
+// How many estimates of obj_id are scored in an image with n_gt instances of it: all n_gt, or,
+// with a targets file (image_targets: its entries for the image), the inst_count it lists there
+// (0 for an object it does not list).
+int estimates_scored(const std::map<int, int>* image_targets, int obj_id, int n_gt) {
+  if (!image_targets) return n_gt;
+  const auto it = image_targets->find(obj_id);
+  return it == image_targets->end() ? 0 : std::min(n_gt, it->second);
+}
+
+// Matches one image's estimates to its GT instances and measures their errors: estimates by
+// descending score, each to the unmatched instance of its object with the lowest MSSD; estimates
+// beyond the number scored (estimates_scored) are ignored. The model points and symmetries are
+// computed once per object.
+class ImageMatcher {
+ public:
+  ImageMatcher(const Catalog& catalog, const EvalOptions& options)
+      : catalog_(catalog), options_(options), vsd_taus_(steps(0.05, 0.05, 10)), renderer_(options.render_threads) {}
+
+  void match(const ImageData& img, const std::vector<BopResult>& results, const std::vector<size_t>& rows,
+             const std::map<int, int>* image_targets, std::vector<InstanceEval>& inst) {
+    std::vector<size_t> order = rows;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return results[a].score > results[b].score; });
+    DepthImage test;
+    Camera c = img.camera.camera;
+    std::map<int, int> used_per_obj;
+    for (size_t r : order) {
+      const BopResult& res = results[r];
+      const ObjectModel& model = *catalog_.find(res.obj_id);
+      int n_gt = 0;
+      for (const auto& g : img.gt) n_gt += g.obj_id == res.obj_id;
+      if (used_per_obj[res.obj_id] >= estimates_scored(image_targets, res.obj_id, n_gt)) continue;
+      if (!points_.count(model.id)) {
+        points_[model.id] = model_points(model);
+        symmetries_[model.id] = symmetry_transforms(model);
+      }
+      int best = -1;
+      double best_mssd = 0;
+      for (size_t g = 0; g < img.gt.size(); ++g) {
+        if (img.gt[g].obj_id != res.obj_id || inst[g].matched) continue;
+        const double e = mssd(points_[model.id], symmetries_[model.id], res.camera_from_model, img.gt[g].camera_from_model);
+        if (best < 0 || e < best_mssd) best = int(g), best_mssd = e;
+      }
+      if (best < 0) continue;
+      ++used_per_obj[res.obj_id];
+      if (test.empty()) {
+        test = read_depth_png(img.depth_path, img.camera.depth_scale);
+        if (c.width <= 0 || c.height <= 0) c.width = test.width, c.height = test.height;
+        if (test.width != c.width || test.height != c.height)
+          fail(SRP_E_FORMAT, img.depth_path + ": depth is " + std::to_string(test.width) + "x" + std::to_string(test.height) +
+                                 " but scene_camera.json says " + std::to_string(c.width) + "x" + std::to_string(c.height));
+      }
+      measure(model, res, img.gt[size_t(best)].camera_from_model, best_mssd, test, c, inst[size_t(best)]);
+    }
+  }
+
+  const std::vector<double>& vsd_taus() const { return vsd_taus_; }
+
+ private:
+  // The errors of one matched estimate: MSSD (given), MSPD, translation and rotation, VSD.
+  void measure(const ObjectModel& model, const BopResult& res, const Pose& gt_pose, double best_mssd, const DepthImage& test,
+               const Camera& c, InstanceEval& e) {
+    e.matched = true;
+    e.score = res.score;
+    e.mssd = best_mssd;
+    e.mspd = mspd(points_[model.id], symmetries_[model.id], res.camera_from_model, gt_pose, c);
+    const RotationTranslationError rt = rt_error(model, res.camera_from_model, gt_pose);
+    e.te = rt.translation;
+    e.re_deg = rt.rotation * 180 / M_PI;
+    DepthImage de(c.width, c.height, 0.0f), dg(c.width, c.height, 0.0f);
+    LabelImage le(c.width, c.height, -1), lg(c.width, c.height, -1);
+    const RenderItem ie{&model.mesh, res.camera_from_model.cast<float>(), 0};
+    const RenderItem ig{&model.mesh, gt_pose.cast<float>(), 0};
+    renderer_.render(c, &ie, 1, de.data(), le.data());
+    renderer_.render(c, &ig, 1, dg.data(), lg.data());
+    std::vector<double> taus;
+    for (double t : vsd_taus_) taus.push_back(t * model.diameter);
+    e.vsd = vsd(test, de, dg, c, options_.vsd_delta, taus);
+  }
+
+  const Catalog& catalog_;
+  const EvalOptions& options_;
+  const std::vector<double> vsd_taus_;  // fractions of the diameter
+  CpuRenderer renderer_;
+  std::map<int, std::vector<Eigen::Vector3d>> points_;
+  std::map<int, std::vector<Pose>> symmetries_;
+};
+
+// The time figures from the per-image times (each image's largest estimate time) and their sums
+// per scene.
+void score_times(const std::vector<double>& image_times, const std::map<int, double>& scene_times, EvalReport& report) {
+  report.images_timed = int(image_times.size());
+  if (image_times.empty()) return;
+  report.time_per_image_median = median(image_times);
+  double sum = 0;
+  for (double t : image_times) sum += t;
+  report.time_per_image_mean = sum / double(image_times.size());
+  std::vector<double> per_scene;
+  for (const auto& kv : scene_times) per_scene.push_back(kv.second);
+  report.time_per_scene_median = median(per_scene);
+}
+
 }  // namespace
 
 EvalReport evaluate(const std::string& dataset_dir, const std::string& results_csv, const EvalOptions& options) {
@@ -190,46 +313,21 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
   const Targets targets = read_targets(options.targets_file);
   report.targets_source = targets.empty() ? "visible instances" : "file " + options.targets_file;
 
-  // ---- the dataset's images ---------------------------------------------------------------------
-  DatasetImages loaded = load_images(split, catalog, options);
+  const DatasetImages loaded = load_images(split, catalog, options);
   const std::map<std::pair<int, int>, ImageData>& images = loaded.images;
-  const std::vector<int>& scene_ids = loaded.scene_ids;
 
-  // ---- the results, validated against the dataset -----------------------------------------------
   const std::vector<BopResult> results = read_results_csv(results_csv);
-  const std::vector<int> lines = csv_row_lines(results_csv);
-  std::map<std::pair<int, int>, std::vector<size_t>> by_image;
-  for (size_t r = 0; r < results.size(); ++r) {
-    const BopResult& res = results[r];
-    const std::string where = results_csv + ":" + std::to_string(r < lines.size() ? lines[r] : 0) + ": ";
-    if (!std::binary_search(scene_ids.begin(), scene_ids.end(), res.scene_id))
-      fail(SRP_E_INVALID_ARG, where + "scene_id: " + std::to_string(res.scene_id) + " is not a scene of " + dataset_dir);
-    if (!images.count({res.scene_id, res.im_id}))
-      fail(SRP_E_INVALID_ARG, where + "im_id: " + std::to_string(res.im_id) + " is not an image of scene " + std::to_string(res.scene_id));
-    if (!catalog.find(res.obj_id))
-      fail(SRP_E_INVALID_ARG, where + "obj_id: " + std::to_string(res.obj_id) + " is not in the dataset's models_info.json");
-    by_image[{res.scene_id, res.im_id}].push_back(r);
-  }
-
+  const auto by_image = results_by_image(results, results_csv, dataset_dir, loaded, catalog);
   report.estimates = int(results.size());
-  const std::vector<double> vsd_taus = steps(0.05, 0.05, 10);  // fractions of the diameter
-  CpuRenderer renderer(options.render_threads);
-  std::map<int, std::vector<Eigen::Vector3d>> points;
-  std::map<int, std::vector<Pose>> symmetries;
+  ImageMatcher matcher(catalog, options);
   std::vector<double> image_times;
   std::map<int, double> scene_times;
 
   for (const auto& [key, img] : images) {
     const auto image_targets = targets.find(key);
     if (!targets.empty() && image_targets == targets.end()) continue;  // not a target image: not scored
-    // With a targets file, the objects it lists are the targets and inst_count estimates of each are scored.
-    auto estimates_scored = [&](int obj_id, int n_gt) {
-      if (targets.empty()) return n_gt;
-      const auto it = image_targets->second.find(obj_id);
-      return it == image_targets->second.end() ? 0 : std::min(n_gt, it->second);
-    };
+    const std::map<int, int>* image_targets_or_null = targets.empty() ? nullptr : &image_targets->second;
     ++report.images;
-    const Camera cam = img.camera.camera;
     std::vector<InstanceEval> inst(img.gt.size());
     for (size_t g = 0; g < img.gt.size(); ++g) {
       inst[g].scene_id = key.first, inst[g].im_id = key.second, inst[g].obj_id = img.gt[g].obj_id;
@@ -245,76 +343,18 @@ EvalReport evaluate(const std::string& dataset_dir, const std::string& results_c
         image_times.push_back(t);
         scene_times[key.first] += t;
       }
-      std::vector<size_t> order = it->second;
-      std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return results[a].score > results[b].score; });
-      DepthImage test;
-      Camera c = cam;
-      std::map<int, int> used_per_obj;
-      for (size_t r : order) {
-        const BopResult& res = results[r];
-        const ObjectModel& model = *catalog.find(res.obj_id);
-        int n_gt = 0;
-        for (const auto& g : img.gt) n_gt += g.obj_id == res.obj_id;
-        if (used_per_obj[res.obj_id] >= estimates_scored(res.obj_id, n_gt)) continue;  // more estimates than instances: ignored
-        if (!points.count(model.id)) {
-          points[model.id] = model_points(model);
-          symmetries[model.id] = symmetry_transforms(model);
-        }
-        int best = -1;
-        double best_mssd = 0;
-        for (size_t g = 0; g < img.gt.size(); ++g) {
-          if (img.gt[g].obj_id != res.obj_id || inst[g].matched) continue;
-          const double e = mssd(points[model.id], symmetries[model.id], res.camera_from_model, img.gt[g].camera_from_model);
-          if (best < 0 || e < best_mssd) best = int(g), best_mssd = e;
-        }
-        if (best < 0) continue;
-        ++used_per_obj[res.obj_id];
-        if (test.empty()) {
-          test = read_depth_png(img.depth_path, img.camera.depth_scale);
-          if (c.width <= 0 || c.height <= 0) c.width = test.width, c.height = test.height;
-          if (test.width != c.width || test.height != c.height)
-            fail(SRP_E_FORMAT, img.depth_path + ": depth is " + std::to_string(test.width) + "x" + std::to_string(test.height) +
-                                   " but scene_camera.json says " + std::to_string(c.width) + "x" + std::to_string(c.height));
-        }
-        InstanceEval& e = inst[size_t(best)];
-        const Pose& gt_pose = img.gt[size_t(best)].camera_from_model;
-        e.matched = true;
-        e.score = res.score;
-        e.mssd = best_mssd;
-        e.mspd = mspd(points[model.id], symmetries[model.id], res.camera_from_model, gt_pose, c);
-        const RotationTranslationError rt = rt_error(model, res.camera_from_model, gt_pose);
-        e.te = rt.translation;
-        e.re_deg = rt.rotation * 180 / M_PI;
-        DepthImage de(c.width, c.height, 0.0f), dg(c.width, c.height, 0.0f);
-        LabelImage le(c.width, c.height, -1), lg(c.width, c.height, -1);
-        const RenderItem ie{&model.mesh, res.camera_from_model.cast<float>(), 0};
-        const RenderItem ig{&model.mesh, gt_pose.cast<float>(), 0};
-        renderer.render(c, &ie, 1, de.data(), le.data());
-        renderer.render(c, &ig, 1, dg.data(), lg.data());
-        std::vector<double> taus;
-        for (double t : vsd_taus) taus.push_back(t * model.diameter);
-        e.vsd = vsd(test, de, dg, c, options.vsd_delta, taus);
-      }
+      matcher.match(img, results, it->second, image_targets_or_null, inst);
     }
     for (auto& e : inst)
-      if (counts_as_visible(img.info[size_t(e.gt_index)], options.min_visib_fract) && estimates_scored(e.obj_id, 1) > 0)
+      if (counts_as_visible(img.info[size_t(e.gt_index)], options.min_visib_fract) &&
+          estimates_scored(image_targets_or_null, e.obj_id, 1) > 0)
         report.instances.push_back(std::move(e));
   }
 
-  // ---- recalls ----------------------------------------------------------------------------------
   double width = 640;
   if (!images.empty() && images.begin()->second.camera.camera.width > 0) width = images.begin()->second.camera.camera.width;
-  compute_recalls(report, width, vsd_taus.size());
-  report.images_timed = int(image_times.size());
-  if (!image_times.empty()) {
-    report.time_per_image_median = median(image_times);
-    double sum = 0;
-    for (double t : image_times) sum += t;
-    report.time_per_image_mean = sum / double(image_times.size());
-    std::vector<double> per_scene;
-    for (const auto& kv : scene_times) per_scene.push_back(kv.second);
-    report.time_per_scene_median = median(per_scene);
-  }
+  compute_recalls(report, width, matcher.vsd_taus().size());
+  score_times(image_times, scene_times, report);
   return report;
 }
 
