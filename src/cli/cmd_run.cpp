@@ -2,7 +2,8 @@
 // robot — the goal and the start (scene JSON, any frame with camera_from_table) are set up in the
 // simulator, perceived from its head camera with DIGEST (or taken as they are with --true-poses),
 // planned, executed closed loop and judged in the simulator's true final scene; writes the same
-// picture strip and report as `srp tray-demo`. Exit code 0 when the task succeeded in the true
+// picture strip and report as `srp tray-demo`, plus the perceived goal, start and end scenes and
+// the true end scene as scene JSON. Exit code 0 when the task succeeded in the true
 // scene, 1 otherwise (or on an error).
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
@@ -40,6 +41,11 @@ int cmd_run(int argc, char** argv) {
       execute::run_tray_task(robot, catalog, execute::tray_task_from_scenes(name, goal.scene, start.scene), options);
   const nlohmann::json report = report_task(r, out.string(), "task");
   std::ofstream(out / "report.json") << report.dump(2) << "\n";
+  // The scenes as the robot saw them, and the true end (scene JSON, for srp graph / srp render).
+  write_scene_json(r.goal_scene, (out / "goal-perceived.json").string());
+  write_scene_json(r.start_scene, (out / "start-perceived.json").string());
+  write_scene_json(r.final_scene, (out / "final-perceived.json").string());
+  write_scene_json(r.true_final_scene, (out / "final-true.json").string());
   std::printf("%s in the simulator's true scene; picture and report: %s\n", r.true_success ? "goal reached" : "goal NOT reached",
               out.string().c_str());
   return r.true_success ? 0 : 1;

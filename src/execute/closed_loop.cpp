@@ -65,7 +65,7 @@ std::vector<int> visible_pixels(const Catalog& catalog, const Camera& K, const s
 }  // namespace
 
 Scene perceive_expected(const Catalog& catalog, const Observation& obs, const Scene& expected, const EstimateOptions& options,
-                        double confirm_distance, double confirm_height) {
+                        double confirm_distance) {
   if (!obs.camera_from_table || !expected.camera_from_table)
     fail(SRP_E_INVALID_ARG, "re-perception needs the observation's and the expected scene's table frames");
   const Camera& K = obs.camera;
@@ -107,8 +107,7 @@ Scene perceive_expected(const Catalog& catalog, const Observation& obs, const Sc
   }
   if (detections.empty()) return observed;
   EstimateOptions o = options;
-  o.mode = PoseMode::ThreeDof;  // upright, height free: where objects stand, and on what
-  o.free_height = true;
+  o.mode = PoseMode::ThreeDof;  // upright on the table plane: confirms positions on the table
   o.camera_from_table = obs.camera_from_table;
   const EstimateResult r = estimate_scene(obs.depth, K, catalog, detections, int(detections.size()), o);
   if (r.best_hypothesis < 0) return observed;
@@ -119,12 +118,11 @@ Scene perceive_expected(const Catalog& catalog, const Observation& obs, const Sc
     const int instance = instance_of[std::min(k, instance_of.size() - 1)];
     if (best.objects[k].object_id != observed.objects[size_t(instance)].object_id) continue;
     // An estimate close to the expected pose confirms it (and perception noise must not flip a
-    // resting relation); one far from it, across the table or in height (fallen off a stack),
-    // says the object is elsewhere.
+    // resting relation); one far from it says the object is elsewhere.
     const Eigen::Vector3d moved = table_from_camera * best.objects[k].camera_from_object.translation() -
                                   table_from_camera * observed.objects[size_t(instance)].camera_from_object.translation();
     observed.objects[size_t(instance)].score = best.objects[k].score;
-    if (moved.head<2>().norm() <= confirm_distance && std::abs(moved.z()) <= confirm_height) continue;
+    if (moved.head<2>().norm() <= confirm_distance) continue;
     observed.objects[size_t(instance)].camera_from_object = best.objects[k].camera_from_object;
   }
   return observed;
@@ -163,7 +161,7 @@ std::optional<Scene> observe_scene(const Catalog& catalog, Controller& controlle
                                    const ExecuteOptions& options) {
   if (!options.perceive) return std::nullopt;
   if (options.scene_observer) return options.scene_observer(expected);
-  if (auto obs = controller.observe()) return perceive_expected(catalog, *obs, expected, options.estimate, options.confirm_distance, options.confirm_height);
+  if (auto obs = controller.observe()) return perceive_expected(catalog, *obs, expected, options.estimate, options.confirm_distance);
   return std::nullopt;
 }
 

@@ -24,8 +24,7 @@ struct ExecuteOptions {
   int max_replans = 3;
   bool perceive = true;                 // re-perceive after each place when the controller observes
   EstimateOptions estimate;             // particles/iterations for re-perception (see defaults below)
-  double confirm_distance = 0.03;       // metres, horizontally: see perceive_expected
-  double confirm_height = 0.025;        // metres, vertically
+  double confirm_distance = 0.03;       // metres: see perceive_expected
   motion::ManipulationOptions motion;   // for replanning
   // When set (and perceive is on), what the world looks like after each place comes from here
   // instead of DIGEST on the controller's observation: an external tracker, or a simulator's true
@@ -55,15 +54,17 @@ ExecutionReport execute_plan(const motion::RobotModel& robot, const Catalog& cat
                              const ExecuteOptions& options);
 
 // DIGEST re-perception seeded with the expected scene (objects in its camera and table frame):
-// returns the observed scene in the observation's camera. The estimate is 3-DoF with a free height
-// (upright, x, y, z, yaw), detections are the expected objects' projected boxes, and an object
-// that the others hide in the expected scene (fewer than 40 visible pixels, or under 15 % of its
-// box) keeps its expected pose. An object whose estimate lies within confirm_distance
-// (horizontally) and confirm_height (vertically) of its expected position keeps the expected pose
-// (confirmed; perception noise must not flip an on/in relation); one further away takes the
-// estimate (it is not where it was expected: elsewhere on the table, or fallen off a stack).
+// returns the observed scene in the observation's camera. The estimate is 3-DoF (upright on the
+// table plane, x, y, yaw), so it checks where objects stand on the table; detections are the
+// expected objects' projected boxes, and an object that the others hide in the expected scene
+// (fewer than 40 visible pixels, or under 15 % of its box: a bowl under a plate) gets none and
+// keeps its expected pose. An object whose estimate lies within confirm_distance (metres,
+// horizontally) of its expected position keeps the expected pose (confirmed; perception noise
+// must not flip an on/in relation); one further away takes the estimate (it is not where it was
+// expected). A change of height alone (an object fallen off a stack onto the same spot) is not
+// seen.
 Scene perceive_expected(const Catalog& catalog, const Observation& observation, const Scene& expected, const EstimateOptions& options,
-                        double confirm_distance, double confirm_height = 0.025);
+                        double confirm_distance);
 
 // Every object's supporter id (0 = table) and near parents, as text, for comparing graphs:
 // "mug on plate", "mug near tray". Sorted.

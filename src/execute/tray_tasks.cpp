@@ -3,7 +3,7 @@
 #include "motion/workspace.hpp"
 
 #include "core/error.hpp"
-#include "perceive/hidden_objects.hpp"
+#include "perceive/scene_consistency.hpp"
 #include "scene/rearrange.hpp"
 #include "sim/scatter.hpp"
 
@@ -157,23 +157,26 @@ Scene estimate_observation(const Catalog& catalog, const Observation& view, cons
   s.camera = view.camera;
   s.camera_from_table = view.camera_from_table;
   if (r.best_hypothesis >= 0) s.objects = r.hypotheses[size_t(r.best_hypothesis)].objects;
-  // The task knows its objects: one that no box shows may be hidden under another.
-  return explain_hidden_objects(catalog, s, ids);
+  // Nothing floats; and the task knows its objects: one that no box shows may be hidden under
+  // another.
+  return explain_hidden_objects(catalog, rest_on_supports(catalog, s), ids);
 }
 
 TrayTaskResult run_tray_task(const motion::RobotModel& robot, const Catalog& catalog, const TrayTask& task,
                              const TrayTaskOptions& options) {
   TrayTaskResult out;
   out.name = task.name;
-  std::vector<int> ids;
-  for (const auto& o : task.goal) ids.push_back(o.object_id);
+  // The label images number the objects in each world's own order.
+  std::vector<int> goal_ids, ids;
+  for (const auto& o : task.goal) goal_ids.push_back(o.object_id);
+  for (const auto& o : task.start) ids.push_back(o.object_id);
   auto t0 = std::chrono::steady_clock::now();
   // The goal: shown to the robot, perceived; then the start.
   SimulatedRobot goal_world(robot, catalog, scene_of(task.goal), SimOptions{});
   SimulatedRobot world(robot, catalog, scene_of(task.start), SimOptions{});
   out.goal_view = *goal_world.observe();
   out.start_view = *world.observe();
-  const Scene goal = options.true_poses ? goal_world.scene() : estimate_observation(catalog, out.goal_view, ids, options.estimate);
+  const Scene goal = options.true_poses ? goal_world.scene() : estimate_observation(catalog, out.goal_view, goal_ids, options.estimate);
   const Scene start = options.true_poses ? world.scene() : estimate_observation(catalog, out.start_view, ids, options.estimate);
   out.perception_s = seconds_since(t0);
   out.goal_relations = relation_summary(catalog, goal);
@@ -212,6 +215,10 @@ TrayTaskResult run_tray_task(const motion::RobotModel& robot, const Catalog& cat
     if (std::find(out.final_relations.begin(), out.final_relations.end(), r) == out.final_relations.end()) out.missing.push_back(r);
   out.success = out.missing.empty();
   out.verdict = judge_task(catalog, goal_world.scene(), world.scene(), options.verdict);
+  out.goal_scene = goal;
+  out.start_scene = start;
+  out.final_scene = final_scene;
+  out.true_final_scene = world.scene();
   out.true_success = out.verdict.success;
   return out;
 }

@@ -74,6 +74,8 @@ struct TrayTaskResult {
                                  // task still succeeds by its relations
   double perception_s = 0, planning_s = 0, execution_s = 0;
   Observation goal_view, start_view, final_view;  // for pictures
+  Scene goal_scene, start_scene, final_scene;     // as perceived (true_poses: the true scenes)
+  Scene true_final_scene;                         // the simulator's
 };
 
 // A task from two scenes of the same objects (each with camera_from_table): the poses are taken
@@ -87,9 +89,9 @@ TrayTaskResult run_tray_task(const motion::RobotModel& robot, const Catalog& cat
                              const TrayTaskOptions& options);
 
 // DIGEST on one observation with the given boxes as detections (one per labelled instance with
-// at least 40 visible pixels; classes from `ids`): the estimated scene in the observation's camera,
-// with the objects of `ids` that no box shows explained as hidden under others where they can be
-// (perceive/hidden_objects.hpp).
+// at least 40 visible pixels; label i is the object ids[i], the simulated world's object order): the estimated scene in the observation's camera,
+// unsupported estimates lowered onto their supports and the objects of `ids` that no box shows
+// explained as hidden under others where they can be (perceive/scene_consistency.hpp).
 Scene estimate_observation(const Catalog& catalog, const Observation& view, const std::vector<int>& ids,
                            const EstimateOptions& options);
 

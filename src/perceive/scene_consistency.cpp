@@ -1,10 +1,13 @@
-#include "perceive/hidden_objects.hpp"
+#include "perceive/scene_consistency.hpp"
 
 #include "core/error.hpp"
+#include "scene/contact.hpp"
+#include "scene/scene_graph.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace srp {
 
@@ -71,6 +74,49 @@ Scene explain_hidden_objects(const Catalog& catalog, const Scene& scene, const s
     if (notes)
       notes->push_back(m->name + " (id " + std::to_string(id) + ") is not seen: placed under " +
                        catalog.find(scene.objects[size_t(best)].object_id)->name + ", which stands raised above the table");
+  }
+  return out;
+}
+
+Scene rest_on_supports(const Catalog& catalog, const Scene& scene, std::vector<std::string>* notes) {
+  if (!scene.camera_from_table) fail(SRP_E_INVALID_ARG, "rest on supports: the scene needs camera_from_table");
+  Scene out = scene;
+  const Pose table_from_camera = scene.camera_from_table->inverse();
+  const scene::SceneGraph g = scene::build_scene_graph(catalog, scene);
+  std::vector<size_t> floating;
+  for (size_t i = 0; i < scene.objects.size(); ++i)
+    if (!g.nodes[size_t(g.node_of_instance(int(i)))].supported) floating.push_back(i);
+  std::sort(floating.begin(), floating.end(), [&](size_t a, size_t b) { return g.geometry[a].z_min < g.geometry[b].z_min; });
+  scene::ContactChecker contact;
+  for (size_t i : floating) {
+    const ObjectModel& m = *catalog.find(scene.objects[i].object_id);
+    const Pose pose = table_from_camera * out.objects[i].camera_from_object;
+    const Extent e = extent_of(m, pose);
+    auto lowered = [&](double dz) {
+      Pose p = pose;
+      p.translation().z() -= dz;
+      return p;
+    };
+    double drop = std::max(0.0, e.z_min);  // down to the table
+    for (size_t j = 0; j < out.objects.size(); ++j) {
+      if (j == i) continue;
+      const ObjectModel& o = *catalog.find(out.objects[j].object_id);
+      const Pose other = table_from_camera * out.objects[j].camera_from_object;
+      const Extent f = extent_of(o, other);
+      if (f.z_min >= e.z_min) continue;  // not below it
+      if (!overlaps(e, f) || contact.distance(m, lowered(drop), o, other, 1) > 0) continue;
+      // It would meet j on the way down: the largest drop that keeps them apart (bisection).
+      double lo = 0, hi = drop;
+      if (contact.distance(m, pose, o, other, 1) <= 0) continue;  // touches already
+      while (hi - lo > 0.0005) {
+        const double mid = 0.5 * (lo + hi);
+        (contact.distance(m, lowered(mid), o, other, 1) > 0 ? lo : hi) = mid;
+      }
+      drop = lo;
+    }
+    if (drop <= 0) continue;
+    out.objects[i].camera_from_object = *scene.camera_from_table * lowered(drop);
+    if (notes) notes->push_back(m.name + " lowered " + std::to_string(int(std::lround(drop * 1000))) + " mm onto its support");
   }
   return out;
 }
