@@ -104,6 +104,7 @@ int main(int argc, char** argv) {
     execute::TaskSuiteOptions so;
     so.count = count;
     so.seed = seed;
+    so.threads = jobs;
     const auto g0 = std::chrono::steady_clock::now();
     std::vector<execute::TrayTask> suite = execute::generate_tray_tasks(catalog, robot, so);
     const double generation_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
@@ -150,7 +151,14 @@ int main(int argc, char** argv) {
             if (!f.empty()) by_family[f].first += r.true_success, by_family[f].second += 1;
           if (r.true_success) continue;
           ++failures[failure_class(r)];
-          failed.push_back({{"task", r.name}, {"class", failure_class(r)}, {"message", r.message}, {"problems", r.verdict.problems}});
+          nlohmann::json steps = nlohmann::json::array();
+          for (const auto& s : r.executed) steps.push_back(s.action + (s.success ? "" : " FAILED: " + s.message));
+          failed.push_back({{"task", r.name},
+                            {"class", failure_class(r)},
+                            {"message", r.message},
+                            {"problems", r.verdict.problems},
+                            {"steps", steps},
+                            {"planning_notes", r.planning_notes}});
           if (verbose) std::fprintf(stderr, "%s [%s] %s: %s\n", set_name.c_str(), m.name.c_str(), r.name.c_str(), failure_class(r).c_str());
         }
         std::vector<size_t> by_time(tasks.size());

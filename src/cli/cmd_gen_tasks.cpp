@@ -29,6 +29,7 @@ int cmd_gen_tasks(int argc, char** argv) {
   const int seed = args.get_int("seed", 1);
   if (seed < 0) usage_fail("--seed expects a non-negative integer");
   o.seed = uint64_t(seed);
+  o.threads = 2;
   const motion::RobotModel robot = motion::load_robot(args.has("robot") ? args.get("robot") : data_file("robots/fetch_like.robot.json", "--robot"));
   const Catalog catalog = make_tableware();
   const std::vector<execute::TrayTask> tasks = execute::generate_tray_tasks(catalog, robot, o);

@@ -1,6 +1,8 @@
 // The generated tray-task suite (see task_suite.hpp).
 #include "execute/task_suite.hpp"
 
+#include "execute/task_verdict.hpp"
+
 #include "core/error.hpp"
 #include "motion/manipulation.hpp"
 #include "motion/workspace.hpp"
@@ -11,7 +13,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <atomic>
+#include <exception>
 #include <functional>
+#include <thread>
 #include <optional>
 
 namespace srp::execute {
@@ -318,7 +323,10 @@ bool settle_layout(const Layout& l, std::vector<sim::PlacedObject>& objects, con
   std::vector<Pose> poses;
   for (const auto& o : objects) models.push_back(catalog.find(o.object_id)), poses.push_back(o.table_from_object);
   sim::ContactChecker contact;
-  return contact.max_penetration(models, poses).max_depth <= 0.0015;
+  // The verdict's tolerance: a moving body is a reduced hull (sim/physics.hpp), which can sink a
+  // millimetre or two into a curved neighbour.
+  const double tolerance = VerdictOptions{}.max_penetration;
+  return contact.max_penetration(models, poses).max_depth <= tolerance;
 }
 
 Scene table_scene(const std::vector<sim::PlacedObject>& objects) {
@@ -365,8 +373,50 @@ std::optional<std::vector<sim::PlacedObject>> arrange(const Layout& l, Draw& d, 
   if (!objects) return std::nullopt;
   if (!settle_layout(l, *objects, d.catalog, freeze_tray)) return std::nullopt;
   if (!graph_matches(l, *objects, d.catalog)) return std::nullopt;
+  // As the end of a task would be judged: every object at rest where it is, nothing penetrating.
+  const Scene scene = table_scene(*objects);
+  if (!judge_task(d.catalog, scene, scene).success) return std::nullopt;
   if (!pickable(d.robot, d.catalog, l, *objects)) return std::nullopt;
   return objects;
+}
+
+struct Context {
+  const Catalog& catalog;
+  const motion::RobotModel& robot;
+  const std::function<bool(const Eigen::Vector2d&, double)>& allowed;
+};
+// Task t of the suite: draws until an arrangement pair passes every check (nullopt after max_draws).
+std::optional<TrayTask> draw_task(int t, const TaskSuiteOptions& options, const Context& c) {
+  const auto& goals = goal_family_names();
+  const auto& starts = start_family_names();
+  const int gf = t % int(goals.size()), sf = (t / int(goals.size())) % int(starts.size());
+  sim::Rng rng(sim::Rng::derive(options.seed, uint64_t(t)));
+  Draw d{c.catalog, c.robot, rng, c.allowed};
+  for (int draw = 0; draw < options.max_draws; ++draw) {
+    const Pose tray_pose = centred(*c.catalog.find(kTray), kTrayCentre + Eigen::Vector2d(rng.uniform(-0.03, 0.03), 0.0),
+                                   rng.chance(0.5) ? 0.0 : kPi, 0.0);
+    const Layout gl = goal_layout(gf, d);
+    if (sf == 2 && !start_layout(sf, gl, d)) continue;  // cheap: no stack possible, draw again
+    const auto goal = arrange(gl, d, tray_pose, false);
+    if (!goal) continue;
+    const auto sl = start_layout(sf, gl, d);
+    if (!sl) continue;
+    const auto start = arrange(*sl, d, (*goal)[0].table_from_object, true);
+    if (!start) continue;
+    // The start must not already satisfy the goal.
+    const auto want = relation_summary(c.catalog, table_scene(*goal)), have = relation_summary(c.catalog, table_scene(*start));
+    bool differs = false;
+    for (const auto& r : want) differs = differs || std::find(have.begin(), have.end(), r) == have.end();
+    if (!differs) continue;
+    TrayTask task;
+    task.name = goals[size_t(gf)] + "/" + starts[size_t(sf)] + "-" + std::to_string(t + 1);
+    task.goal_family = goals[size_t(gf)];
+    task.start_family = starts[size_t(sf)];
+    task.goal = *goal;
+    task.start = *start;
+    return task;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -396,39 +446,28 @@ std::vector<TrayTask> generate_tray_tasks(const Catalog& catalog, const motion::
       if (radius > 0.06 && reach.reachable(xy + 0.8 * radius * dir)) return true;
     return false;
   };
-  const auto& goals = goal_family_names();
-  const auto& starts = start_family_names();
+  // Task t draws from its own stream, so tasks are drawn in parallel and kept in order; the first
+  // error (in task order) is thrown after every worker has stopped.
+  const Context context{catalog, robot, allowed};
+  std::vector<std::optional<TrayTask>> drawn(size_t(options.count));
+  std::vector<std::exception_ptr> errors(size_t(options.count));
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (int t; (t = next++) < options.count;) try {
+        drawn[size_t(t)] = draw_task(t, options, context);
+      } catch (...) {
+        errors[size_t(t)] = std::current_exception();
+      }
+  };
+  std::vector<std::thread> pool;
+  for (int k = 1; k < std::min(std::max(1, options.threads), options.count); ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
   std::vector<TrayTask> tasks;
-  for (int t = 0; t < options.count; ++t) {
-    const int gf = t % int(goals.size()), sf = (t / int(goals.size())) % int(starts.size());
-    sim::Rng rng(sim::Rng::derive(options.seed, uint64_t(t)));
-    Draw d{catalog, robot, rng, allowed};
-    for (int draw = 0; draw < options.max_draws; ++draw) {
-      const Pose tray_pose = centred(*catalog.find(kTray), kTrayCentre + Eigen::Vector2d(rng.uniform(-0.03, 0.03), 0.0),
-                                     rng.chance(0.5) ? 0.0 : kPi, 0.0);
-      const Layout gl = goal_layout(gf, d);
-      if (sf == 2 && !start_layout(sf, gl, d)) continue;  // cheap: no stack possible, draw again
-      const auto goal = arrange(gl, d, tray_pose, false);
-      if (!goal) continue;
-      const auto sl = start_layout(sf, gl, d);
-      if (!sl) continue;
-      const auto start = arrange(*sl, d, (*goal)[0].table_from_object, true);
-      if (!start) continue;
-      // The start must not already satisfy the goal.
-      const auto want = relation_summary(catalog, table_scene(*goal)), have = relation_summary(catalog, table_scene(*start));
-      bool differs = false;
-      for (const auto& r : want) differs = differs || std::find(have.begin(), have.end(), r) == have.end();
-      if (!differs) continue;
-      TrayTask task;
-      task.name = goals[size_t(gf)] + "/" + starts[size_t(sf)] + "-" + std::to_string(t + 1);
-      task.goal_family = goals[size_t(gf)];
-      task.start_family = starts[size_t(sf)];
-      task.goal = *goal;
-      task.start = *start;
-      tasks.push_back(std::move(task));
-      break;
-    }
-  }
+  for (auto& t : drawn)
+    if (t) tasks.push_back(std::move(*t));
   return tasks;
 }
 

@@ -32,7 +32,8 @@ namespace srp::execute {
 struct TaskSuiteOptions {
   int count = 100;
   uint64_t seed = 1;
-  int max_draws = 60;  // per task: arrangements drawn before the task's family pair is skipped
+  int max_draws = 60;  // per task: arrangements drawn before the task is skipped (fewer tasks)
+  int threads = 1;     // tasks drawn in parallel (the result does not depend on it)
 };
 
 // `count` tasks; task i draws from its own sub-stream of `seed` (Rng::derive), so a suite of 50

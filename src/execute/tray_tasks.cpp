@@ -157,9 +157,9 @@ Scene estimate_observation(const Catalog& catalog, const Observation& view, cons
   s.camera = view.camera;
   s.camera_from_table = view.camera_from_table;
   if (r.best_hypothesis >= 0) s.objects = r.hypotheses[size_t(r.best_hypothesis)].objects;
-  // Nothing floats; and the task knows its objects: one that no box shows may be hidden under
-  // another.
-  return explain_hidden_objects(catalog, rest_on_supports(catalog, s), ids);
+  // The task knows its objects: one that no box shows may be hidden under another (which is then
+  // what holds that one up); and nothing floats.
+  return rest_on_supports(catalog, explain_hidden_objects(catalog, s, ids));
 }
 
 TrayTaskResult run_tray_task(const motion::RobotModel& robot, const Catalog& catalog, const TrayTask& task,

@@ -6,6 +6,7 @@
 #include "scene/scene_graph.hpp"
 
 #include <chrono>
+#include <cmath>
 
 namespace srp::motion {
 
@@ -122,6 +123,17 @@ struct ManipulationPlanner::Impl {
     MotionSegment s = timed(kind, smooth.path, MotionSegment::Gripper::Keep);
     s.smoothed = smooth.smoothed;
     return s;
+  }
+
+  // No object but `self` within `clearance` of the pose horizontally (the pose shifted that far
+  // along the table's axes and diagonals collides with nothing but the table).
+  bool clear_around(const ObjectModel& model, const Pose& pose, int self, double clearance) {
+    if (clearance <= 0) return true;
+    const double d = clearance / std::sqrt(2.0);
+    const Eigen::Vector2d shifts[8] = {{clearance, 0}, {-clearance, 0}, {0, clearance}, {0, -clearance}, {d, d}, {d, -d}, {-d, d}, {-d, -d}};
+    for (const auto& s : shifts)
+      if (world.object_in_collision(model, translated(pose, Eigen::Vector3d(s.x(), s.y(), 0)), {self, CollisionWorld::kTable})) return false;
+    return true;
   }
 
   Scene scene_now() const {
@@ -281,6 +293,9 @@ ActionMotion ManipulationPlanner::plan_place(int instance, const PlaceTarget& ta
     const Pose release = translated(*rest, Eigen::Vector3d(0, 0, w.options.release_clearance));
     if (w.world.object_in_collision(model, release, {instance})) continue;
     if (w.world.object_in_collision(model, *rest, {instance, support})) continue;
+    // On the table, a hand's breadth is not needed but a finger's is: an object set down snug
+    // against another (a bowl under a plate's rim) can keep that one from being lifted later.
+    if (support == CollisionWorld::kTable && !w.clear_around(model, *rest, instance, w.options.table_place_clearance)) continue;
     ++free;
     // The relation, judged by the scene graph with the object at rest.
     w.world.detach();

@@ -11,7 +11,8 @@
 // and its supporter (or the table), and the target may touch what it touches already (neighbours it
 // overlaps in an estimated scene); everything else must stay clear by the padding.
 // Place choice: place_poses.hpp's candidates in their documented order; the first whose resting
-// pose is collision-free, satisfies the relation in the scene graph and is reachable wins.
+// pose is collision-free (on the table: with table_place_clearance to spare), satisfies the
+// relation in the scene graph and is reachable wins.
 #pragma once
 
 #include "core/scene.hpp"
@@ -36,6 +37,7 @@ struct ManipulationOptions {
   double table_size_x = 1.2, table_size_y = 0.8;  // the table slab, centred on the table origin
   std::optional<Pose> table_from_base;            // default: the robot config's
   int place_candidates = 120;
+  double table_place_clearance = 0.01;  // a place on the table keeps this far from other objects (m)
   double velocity_scale = 1.0;      // fraction of the URDF velocity limits
   bool return_home = true;          // a last transit back to the home configuration
   std::optional<Eigen::VectorXd> start;  // the arm's configuration at the start; default home

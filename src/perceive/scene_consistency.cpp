@@ -45,10 +45,11 @@ Scene explain_hidden_objects(const Catalog& catalog, const Scene& scene, const s
     if (!m) fail(SRP_E_NOT_FOUND, "hidden objects: object id " + std::to_string(o.object_id) + " not in the catalog");
     extents.push_back(extent_of(*m, table_from_camera * o.camera_from_object));
   }
-  std::vector<bool> covered(scene.objects.size(), false);  // something already explains what holds it up
+  // Whether an estimated object already explains what holds it up (its top where the other's bottom is).
+  std::vector<bool> covered(scene.objects.size(), false);
   for (size_t i = 0; i < scene.objects.size(); ++i)
     for (size_t j = 0; j < scene.objects.size(); ++j)
-      if (i != j && extents[j].z_min < extents[i].z_min - 0.005 && overlaps(extents[i], extents[j])) covered[i] = true;
+      if (i != j && std::abs(extents[j].z_max - extents[i].z_min) < 0.01 && overlaps(extents[i], extents[j])) covered[i] = true;
   for (int id : known_ids) {
     if (std::any_of(out.objects.begin(), out.objects.end(), [&](const SceneObject& o) { return o.object_id == id; })) continue;
     const ObjectModel* m = catalog.find(id);
