@@ -63,13 +63,16 @@ struct Mode {
   bool true_poses;
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
+struct Settings {
   int count = 100, jobs = 2, first = 0;
   uint64_t seed = 1;
   bool builtin = true, verbose = false;
   std::string mode = "both";
+};
+
+// Exits with status 2 on a bad argument.
+Settings parse(int argc, char** argv) {
+  Settings s;
   for (int i = 1; i < argc; ++i) {
     auto value = [&](const char* name) -> const char* {
       if (std::strcmp(argv[i], name) != 0) return nullptr;
@@ -79,18 +82,29 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (const char* v = value("--count")) count = std::atoi(v);
-    else if (const char* v = value("--seed")) seed = std::strtoull(v, nullptr, 10);
-    else if (const char* v = value("--mode")) mode = v;
-    else if (const char* v = value("--builtin")) builtin = std::atoi(v) != 0;
-    else if (const char* v = value("--jobs")) jobs = std::max(1, std::atoi(v));
-    else if (const char* v = value("--first")) first = std::max(0, std::atoi(v));
-    else if (std::strcmp(argv[i], "--verbose") == 0) verbose = true;
+    if (const char* v = value("--count")) s.count = std::atoi(v);
+    else if (const char* v = value("--seed")) s.seed = std::strtoull(v, nullptr, 10);
+    else if (const char* v = value("--mode")) s.mode = v;
+    else if (const char* v = value("--builtin")) s.builtin = std::atoi(v) != 0;
+    else if (const char* v = value("--jobs")) s.jobs = std::max(1, std::atoi(v));
+    else if (const char* v = value("--first")) s.first = std::max(0, std::atoi(v));
+    else if (std::strcmp(argv[i], "--verbose") == 0) s.verbose = true;
     else {
       std::fprintf(stderr, "bench_tasks: unknown argument '%s'\n", argv[i]);
-      return 2;
+      std::exit(2);
     }
   }
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Settings settings = parse(argc, argv);
+  const int count = settings.count, jobs = settings.jobs, first = settings.first;
+  const uint64_t seed = settings.seed;
+  const bool builtin = settings.builtin, verbose = settings.verbose;
+  const std::string mode = settings.mode;
   std::vector<Mode> modes;
   if (mode == "both" || mode == "true") modes.push_back({"true_poses", true});
   if (mode == "both" || mode == "perceived") modes.push_back({"perceived", false});

@@ -22,7 +22,7 @@ void motion_options_init(srp_plan_options& o) {
   o.velocity_scale = d.velocity_scale;
   o.motion_time_limit_s = d.planner.time_limit;
   o.motion_seed = d.planner.seed;
-  o.max_replans = 3;
+  o.max_replans = 8;
 }
 
 motion::ManipulationOptions motion_options_from_c(const srp_plan_options& o) {

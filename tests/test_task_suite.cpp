@@ -90,24 +90,25 @@ TEST(Physics, ACanReleasedAboveAPlateOrABoxRestsUprightOnIt) {
     }
 }
 
-TEST(TaskSuite, TheSameSeedGivesTheSameSettledTasksWithTheirFamilies) {
+TEST(TaskSuite, TheSameSeedGivesTheSameSettledTasksWithOneOrTwoThreads) {
   execute::TaskSuiteOptions o;
-  o.count = 3;
+  o.count = 2;
   o.seed = 7;
+  o.threads = 2;
   const auto a = execute::generate_tray_tasks(tableware(), robot(), o);
+  o.count = 1;  // task 0 draws from its own stream: the same as the first of two
+  o.threads = 1;
   const auto b = execute::generate_tray_tasks(tableware(), robot(), o);
-  ASSERT_EQ(a.size(), 3u);
-  ASSERT_EQ(b.size(), a.size());
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), 1u);
+  ASSERT_EQ(a[0].goal.size(), b[0].goal.size());
+  ASSERT_EQ(a[0].start.size(), b[0].start.size());
+  for (size_t i = 0; i < a[0].goal.size(); ++i) EXPECT_TRUE(a[0].goal[i].table_from_object.isApprox(b[0].goal[i].table_from_object, 0.0));
+  for (size_t i = 0; i < a[0].start.size(); ++i) EXPECT_TRUE(a[0].start[i].table_from_object.isApprox(b[0].start[i].table_from_object, 0.0));
   for (size_t t = 0; t < a.size(); ++t) {
     EXPECT_EQ(a[t].goal_family, execute::goal_family_names()[t]);
     EXPECT_EQ(a[t].start_family, "scattered");
-    ASSERT_EQ(a[t].goal.size(), b[t].goal.size());
-    ASSERT_EQ(a[t].start.size(), b[t].start.size());
-    for (size_t i = 0; i < a[t].goal.size(); ++i)
-      EXPECT_TRUE(a[t].goal[i].table_from_object.isApprox(b[t].goal[i].table_from_object, 0.0)) << a[t].name;
-    for (size_t i = 0; i < a[t].start.size(); ++i)
-      EXPECT_TRUE(a[t].start[i].table_from_object.isApprox(b[t].start[i].table_from_object, 0.0)) << a[t].name;
-    // Settled, supported, and the start is not already the goal.
+    // Settled, supported, at rest as a finished task would be judged, and not already the goal.
     const auto goal = execute::relation_summary(tableware(), scene_of(a[t].goal));
     const auto start = execute::relation_summary(tableware(), scene_of(a[t].start));
     for (const auto& r : goal) EXPECT_EQ(r.find("unsupported"), std::string::npos) << a[t].name << ": " << r;

@@ -197,8 +197,10 @@ typedef struct srp_plan_options {
   const int32_t *goal_near_pairs;
   int32_t num_goal_near_pairs;
   /* Motion: with a robot, every action also gets its grasp or place pose and joint trajectories
-   * (srp_task_plan_motion); an action with no feasible motion makes the task planner try another
-   * order (at most max_replans times) before SRP_E_NO_SOLUTION. Both scenes need a table frame.
+   * (srp_task_plan_motion); a place with no feasible motion becomes a constraint the task planner
+   * keeps (that object not into that container as full as it was, not on that supporter) and a
+   * pick with none makes it try another order, at most max_replans times, before
+   * SRP_E_NO_SOLUTION with the reasons. Both scenes need a table frame.
    * NULL = a task plan only. Borrowed for the call. */
   const srp_robot *robot;
   int32_t use_table_from_base; /* 1: the robot stands at table_from_base; 0: where its config says */
@@ -208,7 +210,7 @@ typedef struct srp_plan_options {
   double motion_time_limit_s;  /* per transit (RRTConnect), > 0; 10 (a safety net: 4000 iterations
                                   decide, so the same seed gives the same motion on any machine) */
   uint64_t motion_seed;        /* same seed -> same trajectories; 1 */
-  int32_t max_replans;         /* >= 0; 3 */
+  int32_t max_replans;         /* >= 0; 8 */
 } srp_plan_options;
 
 SRP_API void srp_plan_options_init(srp_plan_options *options);

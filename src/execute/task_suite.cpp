@@ -72,6 +72,20 @@ bool can_carry(int parent, int child) {
 
 // ---- goals ----------------------------------------------------------------------------------
 
+// `base` in the tray with one of `tops` on it; of the other small objects, maybe one more in the
+// tray and maybe one on the table.
+void stack_in_tray(Layout& l, Draw& d, int base, const std::vector<int>& tops) {
+  l.push_back({base, 0});
+  const int top = d.pick(tops);
+  l.push_back({top, int(l.size()) - 1});
+  std::vector<int> rest;
+  for (int id : {kMug, kCup, kCan})
+    if (id != top) rest.push_back(id);
+  rest = d.shuffled(rest);
+  if (d.rng.chance(0.5)) l.push_back({rest[0], 0});
+  if (d.rng.chance(0.5)) l.push_back({rest[1], -1});
+}
+
 Layout goal_layout(int family, Draw& d) {
   Layout l{{kTray, -1}};
   auto add = [&](int id, int parent) { l.push_back({id, parent}); };
@@ -90,17 +104,9 @@ Layout goal_layout(int family, Draw& d) {
       if (d.rng.chance(0.5)) add(d.pick(rest), -1);
       break;
     }
-    case 1: {  // plate-stack
-      add(kPlate, 0);
-      const int top = d.pick({kBowl, kMug, kCup, kCan});
-      add(top, 1);
-      for (int id : {kMug, kCup, kCan})
-        if (id != top) rest.push_back(id);
-      rest = d.shuffled(rest);
-      if (d.rng.chance(0.5)) add(rest[0], 0);
-      if (d.rng.chance(0.5)) add(rest[1], -1);
+    case 1:  // plate-stack
+      stack_in_tray(l, d, kPlate, {kBowl, kMug, kCup, kCan});
       break;
-    }
     case 2: {  // bowl-fill
       add(kBowl, d.rng.chance(0.7) ? 0 : -1);
       const int inside = d.pick({kCup, kCan});
@@ -110,17 +116,9 @@ Layout goal_layout(int family, Draw& d) {
       if (d.rng.chance(0.4)) add(rest[1], -1);
       break;
     }
-    case 3: {  // box-stack
-      add(kBox, 0);
-      const int top = d.pick({kMug, kCup, kCan});
-      add(top, 1);
-      for (int id : {kMug, kCup, kCan})
-        if (id != top) rest.push_back(id);
-      rest = d.shuffled(rest);
-      if (d.rng.chance(0.5)) add(rest[0], 0);
-      if (d.rng.chance(0.5)) add(rest[1], -1);
+    case 3:  // box-stack
+      stack_in_tray(l, d, kBox, {kMug, kCup, kCan});
       break;
-    }
     case 4: {  // unpack
       std::vector<int> pool = d.shuffled({kBowl, kMug, kCup, kCan, kBox});
       const int on_table = d.rng.uniform_int(2, 3);

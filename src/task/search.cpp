@@ -152,26 +152,28 @@ bool starts_with_any(const std::string& name, const std::vector<std::string>& pr
   return false;
 }
 
+// The search over the task without the forbidden actions (so that the heuristic does not count on
+// them either); the plan's indices are mapped back to `task`'s.
+SearchResult search_without_forbidden(const GroundTask& task, const SearchOptions& options) {
+  GroundTask allowed = task;
+  allowed.actions.clear();
+  std::vector<int> original;
+  for (size_t a = 0; a < task.actions.size(); ++a)
+    if (!starts_with_any(task.action_name(task.actions[a]), options.forbidden)) {
+      allowed.actions.push_back(task.actions[a]);
+      original.push_back(int(a));
+    }
+  SearchOptions rest = options;
+  rest.forbidden.clear();
+  SearchResult r = search(allowed, rest);
+  for (int& a : r.plan) a = original[size_t(a)];
+  return r;
+}
+
 }  // namespace
 
 SearchResult search(const GroundTask& task, const SearchOptions& options) {
-  if (!options.forbidden.empty()) {
-    // The task without the forbidden actions (so that the heuristic does not count on them
-    // either); the plan's indices are mapped back to `task`'s.
-    GroundTask allowed = task;
-    allowed.actions.clear();
-    std::vector<int> original;
-    for (size_t a = 0; a < task.actions.size(); ++a)
-      if (!starts_with_any(task.action_name(task.actions[a]), options.forbidden)) {
-        allowed.actions.push_back(task.actions[a]);
-        original.push_back(int(a));
-      }
-    SearchOptions rest = options;
-    rest.forbidden.clear();
-    SearchResult r = search(allowed, rest);
-    for (int& a : r.plan) a = original[size_t(a)];
-    return r;
-  }
+  if (!options.forbidden.empty()) return search_without_forbidden(task, options);
   const Clock clock;
   SearchResult r;
   const size_t words = std::max<size_t>(1, (task.facts.size() + 63) / 64);
