@@ -130,7 +130,20 @@ Scene perceive_expected(const Catalog& catalog, const Observation& obs, const Sc
 
 namespace {
 
-// One step's motions through the controller; the step report says whether they all ran.
+// The trajectory run backwards: the same path from its end to its start.
+motion::Trajectory reversed(const motion::Trajectory& t) {
+  motion::Trajectory r;
+  for (size_t i = t.size(); i-- > 0;) {
+    r.times.push_back(t.duration() - t.times[i]);
+    r.positions.push_back(t.positions[i]);
+    if (i < t.velocities.size()) r.velocities.push_back(-t.velocities[i]);
+  }
+  return r;
+}
+
+// One step's motions through the controller; the step report says whether they all ran. A grasp
+// that closes on nothing leaves the fingers about the object: they open and the arm backs out
+// along its approach, so that whatever is planned next starts clear of it.
 StepReport run_step_motions(const motion::RobotModel& robot, const scene::PlanStep& step, const motion::ActionMotion& a,
                             Controller& controller, int index) {
   StepReport s;
@@ -145,6 +158,9 @@ StepReport run_step_motions(const motion::RobotModel& robot, const scene::PlanSt
     }
     if (seg.gripper_after == motion::MotionSegment::Gripper::Close && !controller.set_gripper(robot.min_opening, true, why)) {
       s.success = false, s.message = "grasp: " + why;
+      std::string ignored;
+      controller.set_gripper(robot.max_opening, false, ignored);
+      controller.execute_trajectory(reversed(seg.trajectory), ignored);
       break;
     }
     if (seg.gripper_after == motion::MotionSegment::Gripper::Open && !controller.set_gripper(robot.max_opening, false, why)) {

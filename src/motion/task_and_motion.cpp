@@ -39,8 +39,6 @@ std::vector<std::string> learned_constraint(const scene::PlanStep& s) {
     out.push_back("(place-near-on " + a[0] + " " + a[1] + " ");
   } else if (s.action == "place-near-on" && a.size() >= 3) {
     out.push_back("(place-near-on " + a[0] + " " + a[1] + " " + a[2] + " ");
-  } else if (s.action == "place-near-on-table" && a.size() >= 2) {
-    out.push_back("(place-near-on-table " + a[0] + " " + a[1] + " ");
   }
   return out;
 }

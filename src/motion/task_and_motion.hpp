@@ -3,8 +3,8 @@
 //  - a place that geometry refuses (no collision-free, reachable resting pose that makes the
 //    relation hold) becomes a constraint that the task planner keeps from then on: that object
 //    may not be put into that container while it holds as many objects as it did (or more), or on
-//    that supporter / near region at all (learned_constraint; the table itself is never ruled
-//    out, a place on it that fails is treated like a failed pick); the task is planned again from the
+//    that supporter at all (learned_constraint; the table and its near regions are never ruled
+//    out, a place there that fails is treated like a failed pick); the task is planned again from the
 //    initial state, so the new plan may order the places differently (supports and large objects
 //    first) or clear the container before it is needed;
 //  - a pick that has no reachable grasp rolls back to the last state with an empty hand, and the
