@@ -191,15 +191,14 @@ std::vector<std::string> relations_that_matter(const std::vector<std::string>& r
   return out;
 }
 
-std::vector<std::string> missing_relations(const Catalog& catalog, const Scene& goal, const Scene& scene) {
-  const std::vector<std::string> want = relation_summary(catalog, goal), got = relation_summary(catalog, scene);
+}  // namespace
+
+std::vector<std::string> missing_relations(const std::vector<std::string>& want, const std::vector<std::string>& got) {
   std::vector<std::string> missing;
   for (const auto& r : want)
     if (std::find(got.begin(), got.end(), r) == got.end()) missing.push_back(r);
   return missing;
 }
-
-}  // namespace
 
 ExecutionReport execute_plan(const motion::RobotModel& robot, const Catalog& catalog, const Scene& initial, const Scene& goal,
                              const motion::TaskPlanner& task_planner, const motion::TaskMotionPlan& first_plan,
@@ -296,7 +295,7 @@ ExecutionReport execute_plan(const motion::RobotModel& robot, const Catalog& cat
   }
   // Success: every step done and the goal's relations hold in the final scene.
   if (report.message.empty() && !report.cancelled) {
-    const std::vector<std::string> missing = missing_relations(catalog, goal, report.final_scene);
+    const std::vector<std::string> missing = missing_relations(goal_relations, relation_summary(catalog, report.final_scene));
     report.success = missing.empty();
     if (!missing.empty()) {
       report.message = "goal relations that do not hold:";

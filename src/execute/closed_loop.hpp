@@ -70,4 +70,7 @@ Scene perceive_expected(const Catalog& catalog, const Observation& observation, 
 // "mug on plate", "mug near tray". Sorted.
 std::vector<std::string> relation_summary(const Catalog& catalog, const Scene& scene);
 
+// The relations of `want` that `got` lacks (relation_summary text), in `want`'s order.
+std::vector<std::string> missing_relations(const std::vector<std::string>& want, const std::vector<std::string>& got);
+
 }  // namespace srp::execute

@@ -37,9 +37,7 @@ double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { retur
 
 TaskVerdict judge_task(const Catalog& catalog, const Scene& goal, const Scene& final_scene, const VerdictOptions& options) {
   TaskVerdict v;
-  const std::vector<std::string> want = relation_summary(catalog, goal), got = relation_summary(catalog, final_scene);
-  for (const auto& r : want)
-    if (std::find(got.begin(), got.end(), r) == got.end()) v.missing.push_back(r);
+  v.missing = missing_relations(relation_summary(catalog, goal), relation_summary(catalog, final_scene));
   v.relations_hold = v.missing.empty();
   for (const auto& r : v.missing) v.problems.push_back("missing (" + r + ")");
 
@@ -57,11 +55,12 @@ TaskVerdict judge_task(const Catalog& catalog, const Scene& goal, const Scene& f
       }
     }
   }
+  const scene::SceneGraph graph = scene::build_scene_graph(catalog, final_scene);
   v.supported = true;
-  for (const auto& r : got)
-    if (r.size() > 12 && r.compare(r.size() - 12, 12, " unsupported") == 0) {
+  for (const auto& n : graph.nodes)
+    if (n.kind == scene::GraphNode::Kind::Object && !n.supported) {
       v.supported = false;
-      v.problems.push_back(r);
+      v.problems.push_back(n.name + " unsupported");
     }
 
   std::vector<const ObjectModel*> models;
@@ -78,7 +77,6 @@ TaskVerdict judge_task(const Catalog& catalog, const Scene& goal, const Scene& f
   // where it is (so that a container keeps its exact shape: a moving body is its convex hull).
   // Only objects that carry nothing are moved (a tray's hull would swallow its contents); a
   // supporter's own support shows in the relations and the penetration check.
-  const scene::SceneGraph graph = scene::build_scene_graph(catalog, final_scene);
   v.stable = true;
   for (size_t i = 0; i < models.size(); ++i) {
     if (!graph.nodes[size_t(graph.node_of_instance(int(i)))].clear) continue;

@@ -211,8 +211,7 @@ TrayTaskResult run_tray_task(const motion::RobotModel& robot, const Catalog& cat
       options.true_poses ? world.scene() : estimate_observation(catalog, out.final_view, ids, options.estimate);
   out.perception_s += seconds_since(t0);
   out.final_relations = relation_summary(catalog, final_scene);
-  for (const auto& r : out.goal_relations)
-    if (std::find(out.final_relations.begin(), out.final_relations.end(), r) == out.final_relations.end()) out.missing.push_back(r);
+  out.missing = missing_relations(out.goal_relations, out.final_relations);
   out.success = out.missing.empty();
   out.verdict = judge_task(catalog, goal_world.scene(), world.scene(), options.verdict);
   out.goal_scene = goal;

@@ -35,6 +35,7 @@ std::vector<Pose> place_candidates(CollisionWorld& world, int object, const Plac
                                    const std::optional<Pose>& preferred, int max_candidates) {
   const ObjectModel& model = world.object_model(object);
   const Pose current = world.object_pose(object);
+  const bool on_table = target.supporter < 0 && target.near_parent < 0;
   const Eigen::Vector3d size = model.bbox.sizes();
   const double child_radius = 0.5 * std::max(size.x(), size.y());
   // The target region: a centre and the radii of the rings sampled around it.
@@ -91,7 +92,7 @@ std::vector<Pose> place_candidates(CollisionWorld& world, int object, const Plac
   // so that the budget covers the whole region rather than four yaws of its middle.
   std::vector<Eigen::Vector2d> positions;
   for (double r : radii) {
-    const double spacing = target.supporter < 0 && target.near_parent < 0 ? 0.05 : 0.025;
+    const double spacing = on_table ? 0.05 : 0.025;
     const int directions = r < 1e-9 ? 1 : std::max(8, int(std::ceil(2 * kPi * r / spacing)));
     for (int d = 0; d < directions; ++d) {
       const double a = 2 * kPi * (d + 0.5 * (positions.size() % 2)) / directions;
@@ -108,7 +109,6 @@ std::vector<Pose> place_candidates(CollisionWorld& world, int object, const Plac
     });
   }
   const double yaws[4] = {0.0, kPi / 2, -kPi / 2, kPi};
-  const bool on_table = target.supporter < 0 && target.near_parent < 0;
   const size_t limit = size_t(max_candidates) * (on_table ? 3 : 1) + (preferred ? 40 : 0);
   for (int pass = 0; pass < 4 && out.size() < limit; ++pass)
     for (size_t i = 0; i < positions.size() && out.size() < limit; ++i) {
