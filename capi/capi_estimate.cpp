@@ -55,9 +55,11 @@ srp::EstimateOptions estimate_options_from_c(const srp_estimate_options* in) {
   srp_estimate_options_init(&defaults);
   const srp_estimate_options o = srp::capi::read_versioned(in, defaults, "options");
   srp::EstimateOptions out;
-  if (o.mode != SRP_MODE_6DOF && o.mode != SRP_MODE_3DOF)
-    srp::fail(SRP_E_INVALID_ARG, "options->mode " + std::to_string(o.mode) + " is not SRP_MODE_6DOF or SRP_MODE_3DOF");
-  out.mode = o.mode == SRP_MODE_3DOF ? srp::PoseMode::ThreeDof : srp::PoseMode::SixDof;
+  if (o.mode != SRP_MODE_6DOF && o.mode != SRP_MODE_3DOF && o.mode != SRP_MODE_UPRIGHT)
+    srp::fail(SRP_E_INVALID_ARG, "options->mode " + std::to_string(o.mode) +
+                                     " is not SRP_MODE_6DOF, SRP_MODE_3DOF or SRP_MODE_UPRIGHT");
+  out.mode = o.mode == SRP_MODE_6DOF ? srp::PoseMode::SixDof : srp::PoseMode::ThreeDof;
+  out.free_height = o.mode == SRP_MODE_UPRIGHT;
   if (o.particles < 1 || o.particles > 1000000)
     srp::fail(SRP_E_INVALID_ARG, "options->particles " + std::to_string(o.particles) + " is outside 1..1000000");
   if (o.iterations < 1 || o.iterations > 1000000)

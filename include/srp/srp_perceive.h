@@ -33,6 +33,8 @@ typedef struct srp_detection {
 typedef int32_t srp_pose_mode;
 #define SRP_MODE_6DOF 0 /* arbitrary 6-DoF poses (orientation uniform on SO(3) at start) */
 #define SRP_MODE_3DOF 1 /* upright on the table, uniform yaw about its normal (needs a table) */
+#define SRP_MODE_UPRIGHT 2 /* upright, uniform yaw, free height: on the table or on and in other objects
+                          * (stacks, containers; needs a table) */
 
 /* Progress of a long call. */
 typedef struct srp_progress {
@@ -182,5 +184,19 @@ SRP_API srp_status srp_detect(const srp_detector *detector, const srp_catalog *c
 SRP_API srp_status srp_detections_get(const srp_detections *detections, const srp_detection **out_array,
                                       size_t *out_count);
 SRP_API void srp_detections_destroy(srp_detections *detections);
+
+/* ---------------------------------------------------------------------------------------------
+ * A perceived scene made physically consistent for manipulation
+ * ------------------------------------------------------------------------------------------- */
+/* known_ids[0..num_known) are the catalog ids the task knows are present (a repeated id = that many
+ * instances; num_known may be 0). A known object the scene lacks is put where "hidden under
+ * another" explains it: under an object that stands raised with nothing estimated below it, when the
+ * missing object is tall enough to hold it up there (a bowl under the plate resting on it), upright
+ * and centred below it. Then every object that nothing holds up is lowered straight down onto the
+ * table or what is below it. *out is a new scene (the input is unchanged; poses in its camera frame).
+ * SRP_E_INVALID_ARG (NULL, num_known over 100000, a scene without camera_from_table),
+ * SRP_E_NOT_FOUND (a known id or a scene object not in the catalog). */
+SRP_API srp_status srp_scene_settle(const srp_catalog *catalog, const srp_scene *scene, const int32_t *known_ids,
+                                    size_t num_known, srp_scene **out);
 
 #endif /* SRP_SRP_PERCEIVE_H */

@@ -23,6 +23,38 @@ Pose head_camera_from_table(const motion::RobotModel& robot, const Pose& table_f
   return (table_from_base * links[size_t(robot.camera_link)]).inverse();
 }
 
+namespace {
+
+// The surface area of `mesh` (placed by tcp_from_object) inside the closing region between the
+// pads: |x| <= half_opening across the fingers, |y| <= half_width, |z| <= half_depth along the
+// approach. Each triangle whose bounds meet the region is sampled on a barycentric grid of about
+// 4 mm; a tall wall triangle of a lathed can spans the whole region with no vertex inside it, so
+// counting vertices would miss a side grasp of it.
+double area_between_pads(const Mesh& mesh, const Pose& tcp_from_object, const Eigen::Vector3d& half_extent) {
+  const Eigen::AlignedBox3d region(-half_extent, half_extent);
+  double area = 0.0;
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d a = tcp_from_object * mesh.vertices[t[0]].cast<double>();
+    const Eigen::Vector3d b = tcp_from_object * mesh.vertices[t[1]].cast<double>();
+    const Eigen::Vector3d c = tcp_from_object * mesh.vertices[t[2]].cast<double>();
+    Eigen::AlignedBox3d bounds(a);
+    bounds.extend(b).extend(c);
+    if (!bounds.intersects(region)) continue;
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const int n = std::clamp(int(std::ceil(longest / 0.004)), 1, 200);
+    const Eigen::Vector3d step_b = (b - a) / n, step_c = (c - a) / n;
+    int inside = 0;
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; j <= n - i; ++j)
+        if (region.contains(a + step_b * i + step_c * j)) ++inside;
+    const double samples = 0.5 * (n + 1) * (n + 2);
+    area += 0.5 * (b - a).cross(c - a).norm() * inside / samples;
+  }
+  return area;
+}
+
+}  // namespace
+
 struct SimulatedRobot::Impl {
   const motion::RobotModel& robot;
   const Catalog& catalog;
@@ -127,18 +159,13 @@ bool SimulatedRobot::set_gripper(double opening, bool close, std::string& why) {
   const Pose table_from_tcp = w.table_from_base * motion::tcp_pose(w.robot, w.q);
   if (close) {
     if (w.held >= 0) return true;
-    // The object with the most mesh vertices inside the closing region between the pads.
+    // The object with the most surface between the pads.
+    const Eigen::Vector3d half_extent(w.robot.max_opening / 2, 0.02, 0.03);
     int best = -1;
-    size_t best_count = 0;
+    double best_area = 0.0;
     for (int i = 0; i < w.world.object_count(); ++i) {
-      const ObjectModel& m = w.world.object_model(i);
-      const Pose tcp_from_object = table_from_tcp.inverse() * w.world.object_pose(i);
-      size_t count = 0;
-      for (const auto& v : m.mesh_at_lod(1).vertices) {
-        const Eigen::Vector3d p = tcp_from_object * v.cast<double>();
-        if (std::abs(p.x()) <= w.robot.max_opening / 2 && std::abs(p.y()) <= 0.02 && std::abs(p.z()) <= 0.03) ++count;
-      }
-      if (count > best_count) best = i, best_count = count;
+      const double area = area_between_pads(w.world.object_model(i).mesh_at_lod(1), table_from_tcp.inverse() * w.world.object_pose(i), half_extent);
+      if (area > best_area) best = i, best_area = area;
     }
     if (best < 0) {
       why = "nothing between the fingers";

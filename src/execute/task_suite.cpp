@@ -344,19 +344,15 @@ bool graph_matches(const Layout& l, const std::vector<sim::PlacedObject>& object
   return true;
 }
 
-// Every object that stands on or in another and carries nothing can be picked where it stands (a
-// grasp with collision-free IK, approach, lift and a transit from home); table-level objects were
-// drawn where the arm reaches (TableReach), stacks and tray contents stand higher or among others.
-bool pickable(const motion::RobotModel& robot, const Catalog& catalog, const Layout& l,
-              const std::vector<sim::PlacedObject>& objects) {
-  const Scene scene = table_scene(objects);
-  const scene::SceneGraph g = scene::build_scene_graph(catalog, scene);
-  motion::ManipulationPlanner planner(robot, catalog, scene, motion::ManipulationOptions{});
+// True when the planner finds a pick (a grasp with collision-free IK, approach, lift and a
+// transit from home) for every listed instance of the scene, each from the same start.
+bool all_pickable(const motion::RobotModel& robot, const Catalog& catalog, const std::vector<sim::PlacedObject>& objects,
+                  const std::vector<int>& instances) {
+  motion::ManipulationPlanner planner(robot, catalog, table_scene(objects), motion::ManipulationOptions{});
   const motion::ManipulationPlanner::State home = planner.state();
-  for (size_t i = 0; i < objects.size(); ++i) {
-    if (!g.nodes[size_t(g.node_of_instance(int(i)))].clear || l[i].parent < 0) continue;
+  for (int i : instances) {
     try {
-      planner.plan_pick(int(i));
+      planner.plan_pick(i);
     } catch (const Error& e) {
       if (e.code() != SRP_E_NO_SOLUTION) throw;
       return false;
@@ -364,6 +360,28 @@ bool pickable(const motion::RobotModel& robot, const Catalog& catalog, const Lay
     planner.restore(home);
   }
   return true;
+}
+
+// A task is reachable when every object the robot may have to move can be picked where it stands:
+// each raised object that carries nothing, in the arrangement as it is, and each table-level
+// object other than the tray once what rests on it is gone (a box with a cup on it, say), since
+// the plan clears it first. A random table spot can be within the arm's reach and still leave no
+// grasp of a long object at its drawn yaw.
+bool pickable(const motion::RobotModel& robot, const Catalog& catalog, const Layout& l,
+              const std::vector<sim::PlacedObject>& objects) {
+  const scene::SceneGraph g = scene::build_scene_graph(catalog, table_scene(objects));
+  std::vector<int> raised;
+  for (size_t i = 0; i < objects.size(); ++i)
+    if (g.nodes[size_t(g.node_of_instance(int(i)))].clear && l[i].parent >= 0) raised.push_back(int(i));
+  if (!all_pickable(robot, catalog, objects, raised)) return false;
+  std::vector<sim::PlacedObject> table_level;
+  std::vector<int> movable;
+  for (size_t i = 0; i < objects.size(); ++i) {
+    if (l[i].parent >= 0) continue;
+    if (objects[i].object_id != kTray) movable.push_back(int(table_level.size()));
+    table_level.push_back(objects[i]);
+  }
+  return all_pickable(robot, catalog, table_level, movable);
 }
 
 std::optional<std::vector<sim::PlacedObject>> arrange(const Layout& l, Draw& d, const Pose& tray_pose, bool freeze_tray) {

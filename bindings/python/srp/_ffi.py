@@ -78,6 +78,7 @@ SRP_PLANNER_GBFS = 2
 
 SRP_MODE_6DOF = 0
 SRP_MODE_3DOF = 1
+SRP_MODE_UPRIGHT = 2
 
 # ---- Scalar typedefs ----------------------------------------------------------------------------
 srp_status = c_int32
@@ -445,6 +446,7 @@ FUNCTIONS = [
                                 P(P(srp_detections))]),
     ("srp_detections_get", srp_status, [P(srp_detections), P(P(srp_detection)), P(c_size_t)]),
     ("srp_detections_destroy", None, [P(srp_detections)]),
+    ("srp_scene_settle", srp_status, [P(srp_catalog), P(srp_scene), P(c_int32), c_size_t, P(P(srp_scene))]),
     # execution
     ("srp_controller_init", None, [P(srp_controller)]),
     ("srp_execute_options_init", None, [P(srp_execute_options)]),

@@ -100,6 +100,16 @@ class Scene(Handle):
         check(lib().srp_scene_hypothesis_log_likelihood(self._handle, int(index), ctypes.byref(v)))
         return v.value
 
+    def settle(self, catalog: Catalog, known_ids: Sequence[int] = ()) -> Scene:
+        """srp_scene_settle: a new scene with the known objects that no detection showed put under
+        what hides them, and nothing floating."""
+        ids = np.ascontiguousarray(list(known_ids), np.int32)
+        out = Scene._out()
+        check(lib().srp_scene_settle(catalog._handle, self._handle,
+                                     ids.ctypes.data_as(ctypes.POINTER(ctypes.c_int32)), ids.size,
+                                     ctypes.byref(out)))
+        return Scene(out)
+
 
 class Frame:
     """srp_frame over numpy images (borrowed, not copied, when rows are contiguous in memory).

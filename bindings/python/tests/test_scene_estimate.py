@@ -124,3 +124,17 @@ def test_estimate_bad_input(catalog, demo_scene):
         srp.estimate(catalog, None, [det], 1, opts)
     with pytest.raises(srp.InvalidArgError, match="callable"):
         srp.estimate(catalog, frame, [det], 1, opts, progress=3)
+
+
+def test_scene_settle(catalog):
+    # The camera frame is the table's here; a plate 7 cm up with nothing under it, a mug floating.
+    table = [0, 0, 0, 1, 0, 0, 0]
+    with srp.Scene.create([(2, [0.1, 0.05, 0.07, 1, 0, 0, 0]), (4, [-0.15, 0, 0.04, 1, 0, 0, 0])],
+                          None, table) as seen:
+        with seen.settle(catalog, [2, 3, 4]) as settled:
+            objs = {o.object_id: o.pose for o in settled.objects()}
+            assert sorted(objs) == [2, 3, 4]
+            np.testing.assert_allclose(objs[3][:2], [0.1, 0.05], atol=0.02)  # the bowl under the plate
+            assert abs(objs[3][2]) < 0.005 and abs(objs[4][2]) < 0.005
+        with pytest.raises(srp.NotFoundError, match="known_ids"):
+            seen.settle(catalog, [4242])

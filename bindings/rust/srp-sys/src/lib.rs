@@ -103,6 +103,7 @@ pub const SRP_GRIPPER_OPEN: srp_gripper_command = 2;
 pub type srp_pose_mode = i32;
 pub const SRP_MODE_6DOF: srp_pose_mode = 0;
 pub const SRP_MODE_3DOF: srp_pose_mode = 1;
+pub const SRP_MODE_UPRIGHT: srp_pose_mode = 2;
 pub type srp_progress_fn = Option<unsafe extern "C" fn(progress: *const srp_progress, user: *mut c_void) -> c_int>;
 
 // ---- Opaque handles -----------------------------------------------------------------------------
@@ -556,6 +557,13 @@ extern "C" {
         out_count: *mut usize,
     ) -> srp_status;
     pub fn srp_detections_destroy(detections: *mut srp_detections);
+    pub fn srp_scene_settle(
+        catalog: *const srp_catalog,
+        scene: *const srp_scene,
+        known_ids: *const i32,
+        num_known: usize,
+        out: *mut *mut srp_scene,
+    ) -> srp_status;
 
     pub fn srp_controller_init(controller: *mut srp_controller);
     pub fn srp_execute_options_init(options: *mut srp_execute_options);

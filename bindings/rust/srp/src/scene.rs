@@ -99,6 +99,16 @@ impl Scene {
         check(unsafe { sys::srp_scene_hypothesis_log_likelihood(self.as_ptr(), index(i)?, &mut v) })?;
         Ok(v)
     }
+
+    /// srp_scene_settle: a new scene with the known objects that no detection showed put under
+    /// what hides them, and nothing floating.
+    pub fn settle(&self, catalog: &Catalog, known_ids: &[i32]) -> Result<Scene> {
+        let mut out = ptr::null_mut();
+        check(unsafe {
+            sys::srp_scene_settle(catalog.as_ptr(), self.as_ptr(), known_ids.as_ptr(), known_ids.len(), &mut out)
+        })?;
+        Scene::from_out(out)
+    }
 }
 
 /// Depth pixels of a frame: u16 (metres = value * scale) or f32 metres, row-major, no padding.
