@@ -19,6 +19,7 @@ option(SRP_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; implies 
 option(SRP_TSAN "Build with ThreadSanitizer (clang; not with SRP_SANITIZE; scripts/tsan.sh)" OFF)
 option(SRP_NATIVE "Tune for the build machine's CPU (-march=native)" OFF)
 option(SRP_BUILD_BASELINES "Build the paper's baselines in bench/baselines (needs libpcl-dev)" OFF)
+option(SRP_BUILD_ROS "Build the ROS 1 nodes in bindings/ros (Debian's ROS: scripts/install-deps.sh --ros)" OFF)
 
 # ---- Dependencies: every one from Debian; a missing one names its package. -------------------
 find_package(PkgConfig)
@@ -217,6 +218,9 @@ if(SRP_BUILD_BENCH)
 endif()
 if(SRP_BUILD_BASELINES)
   add_subdirectory(bench/baselines)
+endif()
+if(SRP_BUILD_ROS)
+  add_subdirectory(bindings/ros)
 endif()
 
 # ---- Sanitizer build with clang, fuzz targets (docs/testing.md) -----------------------------

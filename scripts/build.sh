@@ -5,7 +5,10 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$root/build}"
-"$root/scripts/install-deps.sh"
+# -DSRP_BUILD_ROS=ON among the arguments installs Debian's ROS 1 too.
+deps=()
+for a in "$@"; do if [ "$a" = "-DSRP_BUILD_ROS=ON" ]; then deps+=(--ros); fi; done
+"$root/scripts/install-deps.sh" "${deps[@]}"
 launcher=()
 # A local convenience: when ccache is installed, builds in different folders share compiled objects.
 if command -v ccache >/dev/null 2>&1; then
