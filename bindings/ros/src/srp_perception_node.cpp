@@ -72,10 +72,11 @@ class PerceptionNode {
   }
 
   void check_partners() {
-    if (depth_seen_ > depth_checked_ && info_seen_ == 0)
+    if (depth_seen_ > depth_checked_ && info_seen_ == info_checked_)
       ROS_ERROR("srp_perception_node: %d depth frames on %s but no CameraInfo on %s: nothing is estimated",
                 depth_seen_ - depth_checked_, depth_.getTopic().c_str(), info_.getTopic().c_str());
     depth_checked_ = depth_seen_;
+    info_checked_ = info_seen_;
   }
 
   void on_frame(const sensor_msgs::Image& rgb, const sensor_msgs::Image& depth, const sensor_msgs::CameraInfo& info,
@@ -129,7 +130,7 @@ class PerceptionNode {
   tf2_ros::TransformBroadcaster tf_;
   std::string frame_prefix_;
   ros::WallTimer watchdog_;
-  int depth_seen_ = 0, depth_checked_ = 0, info_seen_ = 0;
+  int depth_seen_ = 0, depth_checked_ = 0, info_seen_ = 0, info_checked_ = 0;
   ros::Time last_stamp_;
   bool have_last_ = false;
 };

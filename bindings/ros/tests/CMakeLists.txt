@@ -3,3 +3,8 @@
 add_executable(srp_ros_msgs_test srp_ros_msgs_test.cpp)
 target_link_libraries(srp_ros_msgs_test PRIVATE srp_ros_messages PkgConfig::SRP_ROS)
 add_test(NAME ros_msgs_md5 COMMAND srp_ros_msgs_test)
+
+# Each case starts its own rosmaster on a free port, so the cases may run in parallel.
+set(SRP_ROS_GRAPH_TEST /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros_graph_test.py ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+add_test(NAME ros_perception_bag COMMAND ${SRP_ROS_GRAPH_TEST} perception ${SRP_SHARED_DATA})
+set_tests_properties(ros_perception_bag PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
