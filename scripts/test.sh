@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Every test: installs what is missing, builds, runs the whole ctest suite (unit tests, the C ABI
-# test, the header and exported-symbol checks), then builds it again with clang under AddressSanitizer
+# Every test: installs what is missing, builds (with the ROS 1 nodes, -DSRP_BUILD_ROS=ON, which
+# installs Debian's ROS), runs the whole ctest suite (unit tests, the C ABI test, the header and
+# exported-symbol checks, the ROS graph tests), then builds it again with clang under AddressSanitizer
 # + UndefinedBehaviorSanitizer, runs it there, runs each libFuzzer target for a fixed seed
 # and input count (FUZZ_SEED, FUZZ_RUNS), and runs the concurrency tests under ThreadSanitizer.
 # Exits non-zero on any failure. SANITIZE_BUILD_DIR overrides the sanitizer build folder.
@@ -10,17 +11,19 @@ jobs="$(nproc)"
 # Each phase header says how long the run has taken so far (where CI's time goes).
 phase() { echo "== $* (at $((SECONDS / 60)) min $((SECONDS % 60)) s)"; }
 
-phase "build (Release)"
-"$root/scripts/build.sh"
+phase "build (Release, with the ROS nodes)"
+"$root/scripts/build.sh" -DSRP_BUILD_ROS=ON
 phase "ctest (Release)"
 (cd "$root/build" && ctest --output-on-failure -j"$jobs" --timeout 900)
 
 # The sanitizer build is clang's (docs/testing.md): the same build gives ASan + UBSan (including
-# float-cast-overflow, which GCC's UBSan lacks) for every test and the libFuzzer targets.
+# float-cast-overflow, which GCC's UBSan lacks) for every test and the libFuzzer targets. It leaves
+# out the ROS nodes (docs/ros.md, "Tests"): they only call the C ABI, which the C tests exercise
+# under the sanitizers, and Debian's roscpp is not instrumented.
 sanitize_build="${SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 phase "build (clang: ASan + UBSan + libFuzzer targets)"
 CC=clang CXX=clang++ BUILD_DIR="$sanitize_build" BUILD_TYPE=RelWithDebInfo "$root/scripts/build.sh" \
-  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DSRP_FUZZ=ON -DSRP_BUILD_BENCH=OFF
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DSRP_FUZZ=ON -DSRP_BUILD_BENCH=OFF -DSRP_BUILD_ROS=OFF
 phase "ctest (ASan + UBSan)"
 # detect_leaks: LeakSanitizer is on; Mesa's llvmpipe keeps a few process-lifetime allocations, which
 # tests/lsan.supp names.

@@ -11,6 +11,7 @@
   <arg name="detector" default="topic" doc="topic (head_camera/detections) or linemod"/>
   <arg name="mode" default="6dof"/>
   <arg name="seed" default="1"/>
+  <arg name="perception" default="true" doc="run srp_perception_node on every camera frame too"/>
 
   <node if="$(arg sim)" name="srp_sim_robot" pkg="srp" type="srp_sim_robot_node" output="screen">
     <param name="robot" value="$(arg data)/robots/fetch_like.robot.json"/>
@@ -18,7 +19,7 @@
     <param name="catalog" value="$(arg catalog)"/>
   </node>
 
-  <node name="srp_perception" pkg="srp" type="srp_perception_node" ns="head_camera" output="screen">
+  <node if="$(arg perception)" name="srp_perception" pkg="srp" type="srp_perception_node" ns="head_camera" output="screen">
     <param name="catalog" value="$(arg catalog)"/>
     <param name="detector" value="$(arg detector)"/>
     <param name="mode" value="$(arg mode)"/>

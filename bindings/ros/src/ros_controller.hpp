@@ -33,7 +33,7 @@ struct ControllerParams {
   double server_wait_s = 5;     // per goal, for a server that is not (yet) connected
   double timeout_factor = 1.5;  // of the trajectory's duration
   double timeout_margin_s = 5;
-  double gripper_timeout_s = 5;
+  double gripper_timeout_s = 10;
   double gripper_max_effort = 60;  // N (Fetch's gripper)
   double observe_timeout_s = 5;
   double joint_state_timeout_s = 2;

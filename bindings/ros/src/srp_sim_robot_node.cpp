@@ -161,11 +161,14 @@ class SimRobotNode {
       return;
     }
     int32_t r = 0;
+    const ros::WallTime t0 = ros::WallTime::now();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       r = sim_controller_.execute_trajectory(sim_controller_.user, int32_t(times.size()), int32_t(joint_names_.size()),
                                              times.data(), q.data(), v.data());
     }
+    ROS_INFO("srp_sim_robot_node: arm goal %d (%zu points, %.2f s of motion) %s in %.2f s", index, times.size(),
+             times.back(), r == 0 ? "done" : "stopped", (ros::WallTime::now() - t0).toSec());
     publish_joints();
     if (r != 0) {
       result.error_code = control_msgs::FollowJointTrajectoryResult::PATH_TOLERANCE_VIOLATED;
@@ -180,10 +183,13 @@ class SimRobotNode {
   void on_gripper_goal(const control_msgs::GripperCommandGoal& goal) {
     const bool close = goal.command.position <= min_opening_ + 1e-6;
     int32_t r = 0;
+    const ros::WallTime t0 = ros::WallTime::now();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       r = sim_controller_.set_gripper(sim_controller_.user, goal.command.position, close ? 1 : 0);
     }
+    ROS_INFO("srp_sim_robot_node: gripper %s in %.2f s%s", close ? "closed" : "opened",
+             (ros::WallTime::now() - t0).toSec(), close && r != 0 ? " on nothing" : "");
     control_msgs::GripperCommandResult result;
     result.position = goal.command.position;
     result.effort = close && r == 0 ? goal.command.max_effort : 0.0;

@@ -131,7 +131,7 @@ if __name__ == "__main__":
         run = lambda g: c.run(g, build_dir, data, work)
     elif case == "tray":
         import tray_case as c
-        run = lambda g: c.run(g, build_dir, source_dir, stall="stall" in sys.argv[4:])
+        run = lambda g: c.run(g, source_dir, work, stall="stall" in sys.argv[4:])
     else:
         sys.exit("unknown case " + case)
     t0 = time.time()
