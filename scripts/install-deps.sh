@@ -22,7 +22,7 @@ ROS_PACKAGES=(
   libtrajectory-msgs-dev libactionlib-msgs-dev
   ros-std-msgs ros-actionlib-msgs ros-trajectory-msgs ros-geometry-msgs ros-sensor-msgs
   ros-message-generation python3-genmsg python3-gencpp python3-genpy
-  python3-rosmaster python3-rospy python3-rosbag python3-sensor-msgs python3-geometry-msgs python3-roslaunch python3-pil
+  python3-rosmaster python3-rospy python3-rosbag python3-sensor-msgs python3-geometry-msgs python3-roslaunch python3-rosservice python3-pil
 )
 for flag in "$@"; do
   case "$flag" in

@@ -34,7 +34,7 @@ foreach(node srp_perception_node srp_sim_robot_node srp_task_node)
   target_compile_options(${node} PRIVATE ${SRP_WARNINGS})
   install(TARGETS ${node} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
-install(FILES launch/srp.launch DESTINATION ${CMAKE_INSTALL_DATADIR}/srp/ros)
+install(FILES launch/srp.launch launch/srp_sim.launch DESTINATION ${CMAKE_INSTALL_DATADIR}/srp/ros)
 
 if(SRP_BUILD_TESTS)
   add_subdirectory(tests)
@@ -55,7 +55,7 @@ file(CONFIGURE OUTPUT ${SRP_ROS_PACKAGE}/package.xml @ONLY CONTENT [=[
   <buildtool_depend>cmake</buildtool_depend>
 </package>
 ]=])
-foreach(link launch/srp.launch)
+foreach(link launch/srp.launch launch/srp_sim.launch)
   if(NOT EXISTS ${SRP_ROS_PACKAGE}/${link})
     file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${link} ${SRP_ROS_PACKAGE}/${link} SYMBOLIC)
   endif()

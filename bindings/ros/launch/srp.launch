@@ -1,6 +1,7 @@
 <!-- libsrp on a ROS 1 robot (docs/ros.md). With sim:=true the simulated robot stands in for the
      Fetch (its action servers, joint_states and head camera); without it the nodes talk to the
-     robot's own head_camera, arm_controller and gripper_controller. The build makes the ROS
+     robot's own head_camera, arm_controller and gripper_controller (srp_sim.launch starts the
+     simulated robot alone). The build makes the ROS
      package `srp` in build/ros_package:
        ROS_PACKAGE_PATH=$PWD/build/ros_package roslaunch srp srp.launch sim:=true -->
 <launch>
@@ -13,11 +14,10 @@
   <arg name="seed" default="1"/>
   <arg name="perception" default="true" doc="run srp_perception_node on every camera frame too"/>
 
-  <node if="$(arg sim)" name="srp_sim_robot" pkg="srp" type="srp_sim_robot_node" output="screen">
-    <param name="robot" value="$(arg data)/robots/fetch_like.robot.json"/>
-    <param name="scene" value="$(arg scene)"/>
-    <param name="catalog" value="$(arg catalog)"/>
-  </node>
+  <include if="$(arg sim)" file="$(find srp)/launch/srp_sim.launch">
+    <arg name="scene" value="$(arg scene)"/>
+    <arg name="catalog" value="$(arg catalog)"/>
+  </include>
 
   <node if="$(arg perception)" name="srp_perception" pkg="srp" type="srp_perception_node" ns="head_camera" output="screen">
     <param name="catalog" value="$(arg catalog)"/>
