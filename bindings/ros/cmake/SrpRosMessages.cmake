@@ -67,28 +67,25 @@ function(srp_ros_messages)
     endif()
     add_custom_command(OUTPUT ${include_dir}/${name}.h
       COMMAND ${SRP_ROS_PYTHON} ${SRP_GENCPP} ${def} ${own_flags} ${dep_flags} -p ${A_PACKAGE} -o ${include_dir}
-              -e ${SRP_GENCPP_TEMPLATES} > /dev/null
+              -e ${SRP_GENCPP_TEMPLATES}
       DEPENDS ${def} ${msgs} ${template}
       COMMENT "gencpp ${A_PACKAGE}/${name}" VERBATIM)
     list(APPEND outputs ${include_dir}/${name}.h)
   endforeach()
   if(A_PYTHON)
     set(py_dir ${CMAKE_CURRENT_BINARY_DIR}/ros_python/${A_PACKAGE})
-    set(py_msgs "")
-    foreach(def ${msgs})
+    foreach(def ${msgs} ${srvs})
       get_filename_component(name ${def} NAME_WE)
-      add_custom_command(OUTPUT ${py_dir}/msg/_${name}.py
-        COMMAND ${SRP_ROS_PYTHON} ${SRP_GENPY_MSG} ${def} ${own_flags} ${dep_flags} -p ${A_PACKAGE} -o ${py_dir}/msg
+      set(kind msg)
+      set(generator ${SRP_GENPY_MSG})
+      if(def MATCHES "\\.srv$")
+        set(kind srv)
+        set(generator ${SRP_GENPY_SRV})
+      endif()
+      add_custom_command(OUTPUT ${py_dir}/${kind}/_${name}.py
+        COMMAND ${SRP_ROS_PYTHON} ${generator} ${def} ${own_flags} ${dep_flags} -p ${A_PACKAGE} -o ${py_dir}/${kind}
         DEPENDS ${def} ${msgs} COMMENT "genpy ${A_PACKAGE}/${name}" VERBATIM)
-      list(APPEND outputs ${py_dir}/msg/_${name}.py)
-      list(APPEND py_msgs ${def})
-    endforeach()
-    foreach(def ${srvs})
-      get_filename_component(name ${def} NAME_WE)
-      add_custom_command(OUTPUT ${py_dir}/srv/_${name}.py
-        COMMAND ${SRP_ROS_PYTHON} ${SRP_GENPY_SRV} ${def} ${own_flags} ${dep_flags} -p ${A_PACKAGE} -o ${py_dir}/srv
-        DEPENDS ${def} ${msgs} COMMENT "genpy ${A_PACKAGE}/${name}" VERBATIM)
-      list(APPEND outputs ${py_dir}/srv/_${name}.py)
+      list(APPEND outputs ${py_dir}/${kind}/_${name}.py)
     endforeach()
     # The package's __init__ modules (genpy's --initpy), after every module exists.
     add_custom_command(OUTPUT ${py_dir}/__init__.py

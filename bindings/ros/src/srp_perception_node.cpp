@@ -14,6 +14,8 @@
 #include <geometry_msgs/PoseArray.h>
 #include <message_filters/subscriber.h>
 #include <message_filters/time_synchronizer.h>
+#include "node_main.hpp"
+
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -22,7 +24,6 @@
 #include <memory>
 
 namespace srp_ros {
-namespace {
 
 using sensor_msgs::CameraInfoConstPtr;
 using sensor_msgs::ImageConstPtr;
@@ -135,18 +136,8 @@ class PerceptionNode {
   bool have_last_ = false;
 };
 
-}  // namespace
 }  // namespace srp_ros
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "srp_perception_node");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    srp_ros::PerceptionNode node(nh, pnh);
-    ros::spin();
-  } catch (const std::exception& e) {
-    ROS_FATAL("srp_perception_node: %s", e.what());
-    return 1;
-  }
-  return 0;
+  return srp_ros::run_node<srp_ros::PerceptionNode>(argc, argv, "srp_perception_node", 0);
 }

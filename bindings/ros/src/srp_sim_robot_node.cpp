@@ -21,6 +21,8 @@
 #include <control_msgs/GripperCommandAction.h>
 
 #include <actionlib/server/simple_action_server.h>
+#include "node_main.hpp"
+
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -29,7 +31,6 @@
 #include <mutex>
 
 namespace srp_ros {
-namespace {
 
 using ArmServer = actionlib::SimpleActionServer<control_msgs::FollowJointTrajectoryAction>;
 using GripperServer = actionlib::SimpleActionServer<control_msgs::GripperCommandAction>;
@@ -220,21 +221,9 @@ class SimRobotNode {
   GripperServer gripper_;
 };
 
-}  // namespace
 }  // namespace srp_ros
 
+// The action servers run their goals on their own threads; timers and topics on two more.
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "srp_sim_robot");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    srp_ros::SimRobotNode node(nh, pnh);
-    // The action servers run their goals on their own threads; timers and topics on these.
-    ros::AsyncSpinner spinner(2);
-    spinner.start();
-    ros::waitForShutdown();
-  } catch (const std::exception& e) {
-    ROS_FATAL("srp_sim_robot_node: %s", e.what());
-    return 1;
-  }
-  return 0;
+  return srp_ros::run_node<srp_ros::SimRobotNode>(argc, argv, "srp_sim_robot", 2);
 }

@@ -18,12 +18,13 @@
 #include <srp_msgs/RememberGoal.h>
 #include <srp_msgs/SetTable.h>
 
+#include "node_main.hpp"
+
 #include <ros/ros.h>
 
 #include <mutex>
 
 namespace srp_ros {
-namespace {
 
 class TaskNode {
  public:
@@ -160,22 +161,10 @@ class TaskNode {
   ros::ServiceServer remember_, set_table_;
 };
 
-}  // namespace
 }  // namespace srp_ros
 
+// A service call blocks its thread for the whole execution; the action clients, joint_states and
+// the camera keep being served on the others.
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "srp_task_node");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    srp_ros::TaskNode node(nh, pnh);
-    // A service call blocks its thread for the whole execution; the action clients, joint_states
-    // and the camera keep being served on the others.
-    ros::AsyncSpinner spinner(4);
-    spinner.start();
-    ros::waitForShutdown();
-  } catch (const std::exception& e) {
-    ROS_FATAL("srp_task_node: %s", e.what());
-    return 1;
-  }
-  return 0;
+  return srp_ros::run_node<srp_ros::TaskNode>(argc, argv, "srp_task_node", 4);
 }
