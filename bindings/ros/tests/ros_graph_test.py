@@ -16,7 +16,6 @@ port, the nodes as processes, this script as a rospy node.
       With `stall` the arm's second goal is accepted and never finished (a dead controller): the
       controller times out, the step fails and execution replans.
 """
-import json
 import os
 import signal
 import socket

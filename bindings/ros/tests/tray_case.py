@@ -6,7 +6,7 @@ import rospy
 from srp_msgs.msg import ExecutionProgress
 from srp_msgs.srv import RememberGoal, SetTable
 
-from ros_graph_test import Rosout
+from ros_graph_test import Rosout, wait_until
 
 CAMERA = ["depth_registered/image_raw:=/head_camera/depth_registered/image_raw",
           "rgb/camera_info:=/head_camera/rgb/camera_info", "detections:=/head_camera/detections"]
@@ -47,8 +47,13 @@ def run(graph, source_dir, work, stall):
     result = rospy.ServiceProxy("/srp_task/set_table", SetTable)()
     print("set_table:", result.success, result.message, "steps", result.steps, "replans", result.replans,
           "%.1f s" % result.seconds)
-    for p in progress:
-        print("  step %d %s: %s %s" % (p.index + 1, p.action, "done" if p.success else "FAILED " + p.message, p.observed))
+    # The last step's message may still be on its way when the service answers.
+    try:
+        wait_until("a progress message per step", lambda: len(progress) >= result.steps, 5)
+    finally:
+        for p in progress:
+            print("  step %d %s: %s %s" % (p.index + 1, p.action, "done" if p.success else "FAILED " + p.message,
+                                          p.observed))
     assert task.poll() is None and sim.poll() is None, "a node exited"
     assert result.success, result.message
     assert len(progress) == result.steps, "%d progress messages for %d steps" % (len(progress), result.steps)
