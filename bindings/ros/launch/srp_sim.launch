@@ -6,10 +6,12 @@
   <arg name="scene" default="$(arg data)/tray_init.json" doc="the true scene (scene JSON with a table frame)"/>
   <arg name="catalog" default="tableware"/>
   <arg name="stall_goal" default="-1" doc="this arm goal is accepted and never finished (a dead controller)"/>
+  <arg name="abort_goal" default="-1" doc="this arm goal is aborted at once"/>
   <node name="srp_sim_robot" pkg="srp" type="srp_sim_robot_node" output="screen">
     <param name="robot" value="$(arg data)/robots/fetch_like.robot.json"/>
     <param name="scene" value="$(arg scene)"/>
     <param name="catalog" value="$(arg catalog)"/>
     <param name="stall_goal" value="$(arg stall_goal)"/>
+    <param name="abort_goal" value="$(arg abort_goal)"/>
   </node>
 </launch>

@@ -11,7 +11,8 @@
 // Parameters: ~robot (robot config JSON), ~scene (the true start, scene JSON with a table frame),
 // ~catalog ("tableware"), ~scratch_dir, ~seed, ~sensor_noise, ~camera_rate, ~joint_rate, and
 // ~stall_goal: the arm goal of this (0-based) index is accepted and never finished (a dead
-// controller; -1 = none).
+// controller; -1 = none); ~abort_goal: the arm goal of this index is aborted at once
+// (PATH_TOLERANCE_VIOLATED, as a controller reports a collision; -1 = none).
 #include "frame_conversion.hpp"
 #include "scene_messages.hpp"
 #include "sim_camera.hpp"
@@ -47,6 +48,7 @@ class SimRobotNode {
     pnh.param<std::string>("catalog", catalog_path, "tableware");
     pnh.param<std::string>("scratch_dir", scratch, "/tmp/srp_ros_sim");
     pnh.param("stall_goal", stall_goal_, -1);
+    pnh.param("abort_goal", abort_goal_, -1);
     int seed = 1;
     bool noise = true;
     pnh.param("seed", seed, seed);
@@ -155,6 +157,12 @@ class SimRobotNode {
     }
     std::vector<double> times, q, v;
     std::string why;
+    if (index == abort_goal_) {
+      result.error_code = control_msgs::FollowJointTrajectoryResult::PATH_TOLERANCE_VIOLATED;
+      result.error_string = "aborted (~abort_goal)";
+      arm_.setAborted(result, result.error_string);
+      return;
+    }
     if (!arm_order(goal.trajectory, times, q, v, why)) {
       result.error_code = control_msgs::FollowJointTrajectoryResult::INVALID_JOINTS;
       result.error_string = why;
@@ -212,7 +220,7 @@ class SimRobotNode {
   srp_controller sim_controller_{};
   std::vector<std::string> joint_names_;
   double min_opening_ = 0;
-  int stall_goal_ = -1, goals_ = 0;
+  int stall_goal_ = -1, abort_goal_ = -1, goals_ = 0;
   std::mutex mutex_;
   std::unique_ptr<SimCamera> camera_;
   ros::Publisher joints_pub_;

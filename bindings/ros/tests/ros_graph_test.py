@@ -13,8 +13,8 @@ port, the nodes as processes, this script as a rospy node.
       The tray-setting loop through ROS: the simulated robot shows the goal (data/tray_goal.json),
       srp_task_node remembers it; the simulated robot is restarted on the start
       (data/tray_init.json) and "set the table" plans and executes through its action servers.
-      With `stall` the arm's second goal is accepted and never finished (a dead controller): the
-      controller times out, the step fails and execution replans.
+      With `stall` the arm's second goal is accepted and never finished (a dead controller: the
+      controller times out) and its ninth is aborted; each fails its step and execution replans.
 """
 import os
 import signal

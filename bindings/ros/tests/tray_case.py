@@ -42,8 +42,9 @@ def run(graph, source_dir, work, stall):
     for r in GOAL_RELATIONS:
         assert r in goal.relations, "goal relations %s lack %s" % (goal.relations, r)
     graph.stop(sim)
-    # The start: the same objects scattered; the arm's second goal never finishes with stall.
-    sim = sim_robot(graph, data, "tray_init.json", work, **({"stall_goal": 1} if stall else {}))
+    # The start: the same objects scattered. With stall the arm's second goal never finishes and its
+    # ninth (a transit to the next pick) is aborted.
+    sim = sim_robot(graph, data, "tray_init.json", work, **({"stall_goal": 1, "abort_goal": 8} if stall else {}))
     result = rospy.ServiceProxy("/srp_task/set_table", SetTable)()
     print("set_table:", result.success, result.message, "steps", result.steps, "replans", result.replans,
           "%.1f s" % result.seconds)
@@ -59,6 +60,8 @@ def run(graph, source_dir, work, stall):
     assert len(progress) == result.steps, "%d progress messages for %d steps" % (len(progress), result.steps)
     if stall:
         rosout.wait_for("srp_task", "not finished after", 5)
+        rosout.wait_for("srp_task", "FollowJointTrajectory goal ABORTED (error_code -4", 5)
         failed = [p for p in progress if not p.success]
-        assert failed and "execute_trajectory" in failed[0].message, "no failed step for the stalled goal"
-        assert result.replans >= 1, "no replan after the dead controller"
+        assert len(failed) >= 2 and all("execute_trajectory" in p.message for p in failed[:2]), \
+            "no failed steps for the stalled and the aborted goals"
+        assert result.replans >= 2, "%d replans after a dead controller and an aborted goal" % result.replans
