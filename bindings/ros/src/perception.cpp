@@ -1,5 +1,7 @@
 #include "perception.hpp"
 
+#include <ros/ros.h>
+
 #include <filesystem>
 
 namespace srp_ros {
@@ -57,6 +59,8 @@ Perceiver::Perceiver(const PerceptionParams& params) : params_(params) {
   if (params_.iterations > 0) options_.iterations = params_.iterations;
   options_.seed = uint64_t(params_.seed);
   options_.threads = params_.threads;
+  // A node shutting down cancels the frame it is estimating (SRP_E_CANCELLED) rather than finish it.
+  options_.progress = [](const srp_progress*, void*) { return ros::ok() ? 0 : 1; };
 }
 
 std::vector<srp_detection> Perceiver::detect(const srp_frame& frame) {

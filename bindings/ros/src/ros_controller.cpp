@@ -85,7 +85,8 @@ int32_t RosController::report_cb(void* user, const srp_execution_step* step) {
   } catch (const std::exception& e) {
     ROS_ERROR("controller: progress report: %s", e.what());
   }
-  return 0;
+  // Nonzero cancels the execution: the node is shutting down.
+  return ros::ok() ? 0 : 1;
 }
 
 int32_t RosController::fail(const std::string& why) {

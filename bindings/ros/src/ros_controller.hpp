@@ -47,7 +47,8 @@ class RosController {
  public:
   // camera may be null (open loop: no observe). robot and camera must outlive the controller.
   RosController(ros::NodeHandle& nh, const srp_robot* robot, const ControllerParams& params, CameraInput* camera);
-  // The callbacks (user = this); report calls on_step when set.
+  // The callbacks (user = this); report calls on_step when set and cancels the execution once the
+  // node shuts down.
   srp_controller controller();
   std::function<void(const srp_execution_step&)> on_step;
   int failures() const { return failures_; }
