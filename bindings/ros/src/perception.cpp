@@ -44,8 +44,8 @@ std::vector<srp_detection> detections_of(const srp_msgs::DetectionArray& msg) {
 }
 
 Perceiver::Perceiver(const PerceptionParams& params) : params_(params) {
-  if (params_.mode != "6dof" && params_.mode != "3dof")
-    throw Error("parameter mode is '" + params_.mode + "' (expected 6dof or 3dof)", SRP_E_INVALID_ARG);
+  if (params_.mode != "6dof" && params_.mode != "3dof" && params_.mode != "upright")
+    throw Error("parameter mode is '" + params_.mode + "' (expected 6dof, 3dof or upright)", SRP_E_INVALID_ARG);
   if (params_.detector != "topic" && params_.detector != "linemod")
     throw Error("parameter detector is '" + params_.detector + "' (expected topic or linemod)", SRP_E_INVALID_ARG);
   if (params_.count < 0 || params_.count > 64)
@@ -54,7 +54,7 @@ Perceiver::Perceiver(const PerceptionParams& params) : params_(params) {
   if (params_.catalog == "tableware") std::filesystem::create_directories(params_.scratch_dir);
   catalog_ = load_catalog(params_.catalog, params_.scratch_dir + "/tableware");
   srp_estimate_options_init(&options_);
-  options_.mode = params_.mode == "3dof" ? SRP_MODE_3DOF : SRP_MODE_6DOF;
+  options_.mode = params_.mode == "3dof" ? SRP_MODE_3DOF : params_.mode == "upright" ? SRP_MODE_UPRIGHT : SRP_MODE_6DOF;
   if (params_.particles > 0) options_.particles = params_.particles;
   if (params_.iterations > 0) options_.iterations = params_.iterations;
   options_.seed = uint64_t(params_.seed);

@@ -18,7 +18,7 @@ struct PerceptionParams {
   std::string catalog = "tableware";  // "tableware", a catalog JSON file or a BOP models folder
   std::string scratch_dir = "/tmp/srp_ros";  // where "tableware" is written
   int count = 0;                      // objects to estimate; 0 = one per detection
-  std::string mode = "6dof";          // or "3dof"
+  std::string mode = "6dof";          // or "3dof", "upright"
   int particles = 0, iterations = 0;  // 0 = srp_estimate_options_init's
   int seed = 1;
   int threads = 0;                    // 0 = all cores
