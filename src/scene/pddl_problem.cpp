@@ -158,7 +158,6 @@ RearrangeProblem make_rearrange_problem(const Catalog& catalog, const SceneGraph
       if (!dup) regions.push_back(reg);
     }
   for (const auto& r : regions) p.objects.push_back({r.name, "virtual"});
-  for (int i = 0; i <= k; ++i) p.objects.push_back({level(i), "level"});
 
   // Initial state.
   auto id_instance = [&](int id) {
@@ -204,9 +203,20 @@ RearrangeProblem make_rearrange_problem(const Catalog& catalog, const SceneGraph
     if (s == Support::On) p.init.push_back({"can-on", {nm}});
     if (s == Support::In) p.init.push_back({"can-in", {nm}});
   }
+  // Counter levels: a container never needs to hold more than its initial load plus the items the
+  // goal puts into it (anything else can wait on the table, which has room for all), and a parent
+  // anchors at most one child per region. Fewer levels ground to far fewer actions.
+  std::map<int, int> needed, regions_of;
+  for (const auto& r : goals)
+    if (r.kind == Kind::In) ++needed[r.parent_id];
+  for (const auto& r : regions) ++regions_of[r.parent_id];
+  int levels = 1;
+  for (int id : instance_ids) levels = std::max({levels, load[id] + needed[id], regions_of[id]});
+  levels = std::min(levels, k);
+  for (int i = 0; i <= levels; ++i) p.objects.push_back({level(i), "level"});
   p.init.push_back({"handempty", {}});
   p.init.push_back({"zero", {level(0)}});
-  for (int i = 0; i < k; ++i) p.init.push_back({"succ", {level(i), level(i + 1)}});
+  for (int i = 0; i < levels; ++i) p.init.push_back({"succ", {level(i), level(i + 1)}});
 
   // Goal.
   std::set<Atom> seen;

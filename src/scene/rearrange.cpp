@@ -10,13 +10,17 @@
 namespace srp::scene {
 
 void solve_problem(const task::Domain& domain, RearrangePlan& plan, const task::SearchOptions& options) {
-  const task::GroundResult g = task::ground(domain, plan.problem.problem);
+  // One deadline for grounding and search: the time limit bounds the whole call.
+  task::SearchOptions o = options;
+  if (!o.started) o.started = task::Deadline::Clock::now();
+  const task::Deadline deadline{*o.started, o.time_limit_s};
+  const task::GroundResult g = task::ground(domain, plan.problem.problem, 2000000, &deadline);
   if (!g.unreachable_goal.empty())
     fail(SRP_E_NO_SOLUTION, "goal " + g.unreachable_goal + " cannot be reached by any action sequence, even ignoring "
                                                          "delete effects (domain '" + domain.name + "')");
   plan.ground_actions = g.task.actions.size();
   plan.ground_facts = g.task.facts.size();
-  plan.search = task::search(g.task, options);
+  plan.search = task::search(g.task, o);
   const auto& r = plan.search;
   const std::string stats = std::to_string(r.expanded) + " states expanded, " + std::to_string(r.generated) +
                             " generated, " + std::to_string(r.seconds) + " s, planner " + task::to_string(options.planner);
@@ -30,6 +34,9 @@ void solve_problem(const task::Domain& domain, RearrangePlan& plan, const task::
     case task::SearchStatus::TimeLimit:
       fail(SRP_E_TIMEOUT, "no plan found within time_limit_s = " + std::to_string(options.time_limit_s) + " (" +
                               stats + ")");
+    case task::SearchStatus::MemoryLimit:
+      fail(SRP_E_NO_SOLUTION, "no plan found within max_memory_bytes = " + std::to_string(options.max_memory_bytes) +
+                                  " bytes of states (" + stats + "); try the lazy planner or a larger limit");
   }
   std::vector<task::Atom> goal = plan.problem.problem.goal;
   std::sort(goal.begin(), goal.end());
@@ -63,13 +70,15 @@ void solve_problem(const task::Domain& domain, RearrangePlan& plan, const task::
 
 RearrangePlan plan_rearrangement(const Catalog& catalog, const Scene& init, const Scene* goal,
                                  const task::Domain* domain, const RearrangeOptions& options) {
+  task::SearchOptions search = options.search;  // the time limit counts from here
+  if (!search.started) search.started = task::Deadline::Clock::now();
   RearrangePlan plan;
   plan.init_graph = build_scene_graph(catalog, init, options.graph);
   if (goal) plan.goal_graph = build_scene_graph(catalog, *goal, options.graph);
   ProblemOptions po = options.problem;
   po.near = options.graph.near;
   plan.problem = make_rearrange_problem(catalog, plan.init_graph, goal ? &plan.goal_graph : nullptr, po);
-  solve_problem(domain ? *domain : task::default_domain(), plan, options.search);
+  solve_problem(domain ? *domain : task::default_domain(), plan, search);
   return plan;
 }
 

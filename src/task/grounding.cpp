@@ -52,7 +52,7 @@ struct PreparedSchema {
 
 class Grounder {
  public:
-  Grounder(const Domain& d, const Problem& p) : domain_(d) {
+  Grounder(const Domain& d, const Problem& p, const Deadline* deadline) : domain_(d), deadline_(deadline) {
     for (const auto& o : p.objects) add_object(o);
     for (const auto& c : d.constants)
       if (!object_index_.count(c.name)) add_object(c);
@@ -78,8 +78,8 @@ class Grounder {
           key.insert(key.end(), args.begin(), args.end());
           if (!seen_actions_.insert(key).second) return;
           if (seen_actions_.size() > max_actions)
-            fail(SRP_E_INVALID_ARG, "grounding made more than " + std::to_string(max_actions) +
-                                        " actions (max_actions); the domain or problem is too large");
+            fail(SRP_E_NO_SOLUTION, "grounding made more than " + std::to_string(max_actions) +
+                                        " actions (max_ground_actions); the domain or problem is too large");
           found.push_back(key);
           for (const auto& e : schemas_[s].add) pending_.push_back(instantiate(e, args));
           changed = true;
@@ -168,6 +168,7 @@ class Grounder {
     const size_t n = tuples.size();
     std::vector<int> newly;
     for (size_t i = 0; i < n; ++i) {
+      check_clock();
       const std::vector<int>& tup = reachable_[size_t(la.pred)][i];
       bool ok = true;
       newly.clear();
@@ -193,6 +194,11 @@ class Grounder {
       }
     }
   }
+  void check_clock() {
+    if ((++steps_ & 4095) == 0 && deadline_ && deadline_->passed())
+      fail(SRP_E_TIMEOUT, "grounding ran past time_limit_s = " + std::to_string(deadline_->limit_s) + " s (" +
+                              std::to_string(seen_actions_.size()) + " actions so far)");
+  }
   // Parameters no precondition mentions range over every object of their type.
   template <class Emit>
   void bind_free(const PreparedSchema& ps, size_t p, std::vector<int>& binding, Emit&& emit) {
@@ -202,6 +208,7 @@ class Grounder {
     }
     if (binding[p] >= 0) return bind_free(ps, p + 1, binding, emit);
     for (size_t o = 0; o < objects_.size(); ++o) {
+      check_clock();
       if (!ps.allowed[p][o]) continue;
       binding[p] = int(o);
       bind_free(ps, p + 1, binding, emit);
@@ -278,6 +285,8 @@ class Grounder {
   }
 
   const Domain& domain_;
+  const Deadline* deadline_;
+  size_t steps_ = 0;
   std::vector<std::string> objects_, object_types_;
   std::unordered_map<std::string, int> object_index_, pred_index_;
   std::set<int> fluent_;
@@ -289,9 +298,9 @@ class Grounder {
 
 }  // namespace
 
-GroundResult ground(const Domain& domain, const Problem& problem, size_t max_actions) {
+GroundResult ground(const Domain& domain, const Problem& problem, size_t max_actions, const Deadline* deadline) {
   validate_problem(domain, problem, "problem '" + problem.name + "'");
-  Grounder g(domain, problem);
+  Grounder g(domain, problem, deadline);
   return g.run(problem, max_actions);
 }
 

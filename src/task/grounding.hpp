@@ -5,6 +5,7 @@
 // few thousand actions instead of the full cross product.
 #pragma once
 
+#include "task/deadline.hpp"
 #include "task/strips.hpp"
 
 #include <string>
@@ -16,6 +17,8 @@ struct GroundAction {
   int schema = 0;                 // index into Domain::actions
   std::vector<int> args;          // object indices (GroundTask::objects)
   std::vector<int> pre, add, del; // fact indices; sorted, del excludes facts that are also added
+  std::vector<int> pre_false;     // fluent facts that must be false (negative preconditions); sorted
+  int cost = 1;                   // :action-costs (total-cost increase); 1 without
 };
 
 struct GroundTask {
@@ -38,7 +41,9 @@ struct GroundResult {
 };
 
 // Validates the problem against the domain first (SRP_E_FORMAT). `max_actions` guards against a
-// user domain whose grounding explodes (SRP_E_INVALID_ARG naming the limit).
-GroundResult ground(const Domain& domain, const Problem& problem, size_t max_actions = 2000000);
+// user domain whose grounding explodes (SRP_E_NO_SOLUTION naming the limit); `deadline` (may be
+// null) is checked inside the joins, SRP_E_TIMEOUT when it passes.
+GroundResult ground(const Domain& domain, const Problem& problem, size_t max_actions = 2000000,
+                    const Deadline* deadline = nullptr);
 
 }  // namespace srp::task

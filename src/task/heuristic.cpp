@@ -1,5 +1,6 @@
-// h_add by a generalized Dijkstra over facts (unit action costs), then h_FF's relaxed-plan
-// extraction through the best supporters.
+// h_add by a generalized Dijkstra over facts (action costs; a zero-cost action counts as cost 1
+// in the Dijkstra so that relaxed plans stay finite), then h_FF's relaxed-plan extraction through
+// the best supporters.
 #include "task/heuristic.hpp"
 
 #include <algorithm>
@@ -24,7 +25,8 @@ RelaxedHeuristic::RelaxedHeuristic(const GroundTask& task, Kind kind) : task_(ta
   stack_.reserve(nf);
 }
 
-int RelaxedHeuristic::evaluate(const uint64_t* state) {
+int RelaxedHeuristic::evaluate(const uint64_t* state, std::vector<int>* preferred) {
+  if (preferred) preferred->clear();
   const size_t nf = task_.facts.size(), na = task_.actions.size();
   std::fill(cost_.begin(), cost_.end(), kDeadEnd);
   std::fill(supporter_.begin(), supporter_.end(), -1);
@@ -41,7 +43,7 @@ int RelaxedHeuristic::evaluate(const uint64_t* state) {
     }
   std::make_heap(heap_.begin(), heap_.end(), cmp);
   auto apply = [&](int a) {
-    const int c = action_cost_[size_t(a)] + 1;
+    const int c = action_cost_[size_t(a)] + std::max(1, task_.actions[size_t(a)].cost);
     for (int g : task_.actions[size_t(a)].add)
       if (c < cost_[size_t(g)]) {
         cost_[size_t(g)] = c;
@@ -84,21 +86,28 @@ int RelaxedHeuristic::evaluate(const uint64_t* state) {
       stack_.push_back(g);
     }
   }
-  int h = 0;
+  int h = 0, steps = 0;
   while (!stack_.empty()) {
     const int f = stack_.back();
     stack_.pop_back();
     const int a = supporter_[size_t(f)];
     if (cost_[size_t(f)] == 0 || a < 0 || marked_action_[size_t(a)]) continue;
     marked_action_[size_t(a)] = 1;
-    ++h;
-    for (int p : task_.actions[size_t(a)].pre)
+    h += task_.actions[size_t(a)].cost;
+    ++steps;
+    bool applicable = true;
+    for (int p : task_.actions[size_t(a)].pre) {
+      applicable = applicable && cost_[size_t(p)] == 0;
       if (!marked_fact_[size_t(p)]) {
         marked_fact_[size_t(p)] = 1;
         stack_.push_back(p);
       }
+    }
+    if (preferred && applicable) preferred->push_back(a);
   }
-  return h;
+  if (preferred) std::sort(preferred->begin(), preferred->end());
+  // A relaxed plan of zero-cost actions still needs steps: h = 0 is kept for goal states only.
+  return steps > 0 ? std::max(h, 1) : 0;
 }
 
 }  // namespace srp::task

@@ -1,6 +1,7 @@
-// Delete-relaxation heuristics over a ground task: h_add and h_FF (the length of a relaxed plan
-// extracted from h_add's best supporters, Hoffmann & Nebel 2001). Buffers are sized once at
-// construction: evaluate() allocates nothing.
+// Delete-relaxation heuristics over a ground task: h_add and h_FF (the cost of a relaxed plan
+// extracted from h_add's best supporters, Hoffmann & Nebel 2001), with action costs. h_FF also
+// yields the preferred operators ("helpful actions"): relaxed-plan actions applicable in the state.
+// Buffers are sized once at construction: evaluate() allocates nothing.
 #pragma once
 
 #include "task/grounding.hpp"
@@ -19,7 +20,8 @@ class RelaxedHeuristic {
 
   // `state`: one bit per fact (words of 64). Returns kDeadEnd when some goal is unreachable even
   // ignoring deletes.
-  int evaluate(const uint64_t* state);
+  // With `preferred`, h_FF fills it (cleared) with the helpful actions, in increasing index.
+  int evaluate(const uint64_t* state, std::vector<int>* preferred = nullptr);
 
  private:
   const GroundTask& task_;
