@@ -1,4 +1,6 @@
 // PDDL domains and task-level planning (srp_plan) through the C ABI.
+#include "capi/capi_plan.hpp"
+
 #include "capi/capi_graph.hpp"
 #include "capi/capi_motion.hpp"
 #include "capi/guard.hpp"
@@ -38,7 +40,8 @@ const scene::PlanStep& step_at(const srp_task_plan& p, int32_t index) {
   return p.plan.steps[size_t(index)];
 }
 
-// goal_near_pairs: the declared (parent id, child id) pairs, for the goal scene only.
+}  // namespace
+
 scene::RearrangeOptions plan_options_from_c(const srp_plan_options* in, std::vector<std::pair<int, int>>& goal_near_pairs) {
   srp_plan_options defaults;
   srp_plan_options_init(&defaults);
@@ -48,9 +51,10 @@ scene::RearrangeOptions plan_options_from_c(const srp_plan_options* in, std::vec
     case SRP_PLANNER_BFS: out.search.planner = task::Planner::BFS; break;
     case SRP_PLANNER_ASTAR: out.search.planner = task::Planner::AStar; break;
     case SRP_PLANNER_GBFS: out.search.planner = task::Planner::GBFS; break;
+    case SRP_PLANNER_LAZY: out.search.planner = task::Planner::Lazy; break;
     default:
       fail(SRP_E_INVALID_ARG, "options->planner is " + std::to_string(o.planner) +
-                                  " (expected SRP_PLANNER_BFS, SRP_PLANNER_ASTAR or SRP_PLANNER_GBFS)");
+                                  " (expected SRP_PLANNER_BFS, SRP_PLANNER_ASTAR, SRP_PLANNER_GBFS or SRP_PLANNER_LAZY)");
   }
   if (o.max_nodes < 0) fail(SRP_E_INVALID_ARG, "options->max_nodes is " + std::to_string(o.max_nodes) + " (expected >= 0)");
   out.search.max_nodes = size_t(o.max_nodes);
@@ -61,8 +65,13 @@ scene::RearrangeOptions plan_options_from_c(const srp_plan_options* in, std::vec
   out.problem.table_goals = o.table_goals != 0;
   out.graph = graph_options_from_c(o.graph, "options->graph");
   goal_near_pairs = id_pairs_from_c(o.goal_near_pairs, o.num_goal_near_pairs, "options->goal_near_pairs");
+  if (o.max_state_bytes < 0)
+    fail(SRP_E_INVALID_ARG, "options->max_state_bytes is " + std::to_string(o.max_state_bytes) + " (expected >= 0)");
+  out.search.max_memory_bytes = size_t(o.max_state_bytes);
   return out;
 }
+
+namespace {
 
 // What one step makes true, read off its schema's add effects instantiated with its arguments,
 // in the built-in domain's vocabulary: (on x y), (ontable x), (in x c) for items, (in v x) for a
@@ -117,6 +126,8 @@ srp_plan_action classify(const scene::RearrangePlan& plan, const scene::PlanStep
   return a;
 }
 
+}  // namespace
+
 void fill_steps(srp_task_plan& h, const Scene& initial, const task::Domain& domain) {
   std::map<int, int> index_of_id;
   for (size_t i = 0; i < initial.objects.size(); ++i) index_of_id.emplace(initial.objects[i].object_id, int(i));
@@ -139,14 +150,14 @@ void fill_steps(srp_task_plan& h, const Scene& initial, const task::Domain& doma
   }
 }
 
-}  // namespace
-
 // plan_rearrangement's pipeline, except that the declared near pairs apply to the goal scene
 // only: they say what the demonstration means, not what the initial scene already holds (and in
 // the goal graph they win over a geometric near parent, one parent per child).
 scene::RearrangePlan task_plan(const Catalog& catalog, const Scene& initial, const Scene& goal, const task::Domain& d,
                                const scene::RearrangeOptions& o, const std::vector<std::pair<int, int>>& goal_near_pairs,
                                const motion::PlanConstraints& constraints) {
+  task::SearchOptions search = o.search;  // the time limit counts from here (scene graphs included)
+  if (!search.started) search.started = task::Deadline::Clock::now();
   scene::RearrangePlan plan;
   plan.init_graph = scene::build_scene_graph(catalog, initial, o.graph);
   scene::SceneGraphOptions goal_graph_options = o.graph;
@@ -169,7 +180,6 @@ scene::RearrangePlan task_plan(const Catalog& catalog, const Scene& initial, con
            "options->goal_near_pairs: (" + std::to_string(parent) + ", " + std::to_string(child) +
                ") is not a near pair of the goal scene (both objects must be in it, neither on or in the other)");
   }
-  task::SearchOptions search = o.search;
   motion::apply_constraints(constraints, search);
   scene::solve_problem(d, plan, search);
   return plan;
@@ -225,6 +235,7 @@ SRP_API void srp_plan_options_init(srp_plan_options* options) {
   options->goal_near_pairs = nullptr;
   options->num_goal_near_pairs = 0;
   srp::capi::motion_options_init(*options);
+  options->max_state_bytes = int64_t(search.max_memory_bytes);
 }
 
 SRP_API srp_status srp_plan(const srp_catalog* catalog, const srp_scene* initial, const srp_scene* goal,
@@ -304,6 +315,8 @@ SRP_API srp_status srp_task_plan_stats(const srp_task_plan* plan, srp_plan_stats
     s.seconds = p.plan.search.seconds;
     s.ground_actions = int64_t(p.plan.ground_actions);
     s.ground_facts = int64_t(p.plan.ground_facts);
+    s.plan_cost = int64_t(p.plan.search.cost);
+    s.state_bytes = int64_t(p.plan.search.memory_bytes);
     srp::capi::write_versioned(out, s, "out");
   });
 }

@@ -104,3 +104,13 @@ struct srp_detections {
   std::vector<int32_t> class_ids;
   std::vector<double> class_scores;
 };
+
+// ---- Declared goals and PDDL problems (capi_goal.cpp) ----
+struct srp_goal {
+  std::vector<srp::scene::GoalRelation> relations;  // immutable after creation
+};
+
+struct srp_problem {
+  srp::task::Problem problem;  // immutable after load; checked against domain_name's domain
+  std::string domain_name;
+};

@@ -211,6 +211,11 @@ typedef struct srp_plan_options {
                                   decide, so the same seed gives the same motion on any machine) */
   uint64_t motion_seed;        /* same seed -> same trajectories; 1 */
   int32_t max_replans;         /* >= 0; 8 */
+  /* ---- appended: limits ---- */
+  /* Bytes of the search's state store and open lists; the search stops before it holds more and
+   * returns SRP_E_NO_SOLUTION naming max_state_bytes. 0 = no limit; 1 GiB. (time_limit_s bounds
+   * the whole call: scene graphs, grounding and search.) */
+  int64_t max_state_bytes;
 } srp_plan_options;
 
 SRP_API void srp_plan_options_init(srp_plan_options *options);
@@ -259,6 +264,9 @@ typedef struct srp_plan_stats {
   int64_t expanded, generated;          /* states */
   double seconds;                       /* search time */
   int64_t ground_actions, ground_facts; /* size of the grounded task */
+  /* ---- appended ---- */
+  int64_t plan_cost;                    /* sum of action costs (:action-costs), else the plan length */
+  int64_t state_bytes;                  /* the state store and open lists at the end of the search */
 } srp_plan_stats;
 
 SRP_API srp_status srp_task_plan_stats(const srp_task_plan *plan, srp_plan_stats *out);
@@ -322,5 +330,72 @@ SRP_API srp_status srp_task_plan_segment_points(const srp_task_plan *plan, int32
                                                 int32_t capacity_points);
 /* How many task-level replans the motion needed. */
 SRP_API srp_status srp_task_plan_replans(const srp_task_plan *plan, int32_t *out);
+
+/* ---------------------------------------------------------------------------------------------
+ * Declared goals and PDDL problems (appended block).
+ * ------------------------------------------------------------------------------------------- */
+#define SRP_PLANNER_LAZY 3 /* lazy greedy best-first with h_FF and preferred operators, then cheaper-plan
+                              passes within a fixed evaluation budget (LAMA-style): for 20+ objects */
+
+/* A goal as relations instead of a goal scene (the objects must be in the initial scene). */
+typedef int32_t srp_goal_kind;
+#define SRP_GOAL_ON 0       /* child on parent, a convex supporter (catalog support "on") */
+#define SRP_GOAL_IN 1       /* child in parent, a container (catalog support "in") */
+#define SRP_GOAL_ON_TABLE 2 /* child on the table; parent_id is ignored */
+#define SRP_GOAL_NEAR 3     /* child lies in parent's proximity region (beside it, on the table or a support) */
+
+typedef struct srp_goal_relation {
+  srp_goal_kind kind;
+  int32_t child_id;  /* catalog ids */
+  int32_t parent_id;
+} srp_goal_relation;
+
+/* A declared goal: a conjunction of relations (possibly none: an empty goal plans 0 actions). A goal
+ * is immutable after creation: it may be used from many threads at once. */
+typedef struct srp_goal srp_goal;
+
+/* From relations[0..num_relations) (relations may be NULL when num_relations is 0). Returns
+ * SRP_E_INVALID_ARG (NULL out, a negative count, an unknown kind). Ids are checked by the planner. */
+SRP_API srp_status srp_goal_create(const srp_goal_relation *relations, int32_t num_relations, srp_goal **out);
+/* Parses `text` (NUL-terminated): JSON when it starts with '[' or '{' — [{"on": ["mug", "plate"]},
+ * {"in": ["cup", "tray"]}, {"near": ["can", "plate"]}, {"on_table": "bowl"}] or {"goal": [...]}
+ * ("near": [child, parent]) — else PDDL, "(:goal (and (on mug plate) (ontable bowl)))" with on, in,
+ * near, ontable. Objects are catalog names (exact, case-insensitive or PDDL-safe "mug-2") or ids.
+ * Returns SRP_E_INVALID_ARG (NULL), SRP_E_FORMAT (the JSON path or line:column), SRP_E_NOT_FOUND
+ * (an object name or id not in the catalog). */
+SRP_API srp_status srp_goal_parse(const srp_catalog *catalog, const char *text, srp_goal **out);
+SRP_API void srp_goal_destroy(srp_goal *goal);
+SRP_API srp_status srp_goal_relation_count(const srp_goal *goal, int32_t *out_count);
+SRP_API srp_status srp_goal_relation_at(const srp_goal *goal, int32_t index, srp_goal_relation *out);
+
+/* Plans from `initial` until every relation of `goal` holds (the other objects are free), as srp_plan
+ * (domain NULL = built-in; options may be NULL; options->robot must be NULL: task plans only).
+ * Returns SRP_E_INVALID_ARG, SRP_E_NOT_FOUND (an id not in the catalog), SRP_E_NO_SOLUTION naming
+ * the relations when they contradict each other (an object in two places, near two parents, near what
+ * it rests on, two objects on one convex supporter, a support cycle, an object not in the initial
+ * scene) or no plan exists within the limits, SRP_E_TIMEOUT. */
+SRP_API srp_status srp_plan_goal(const srp_catalog *catalog, const srp_scene *initial, const srp_goal *goal,
+                                 const srp_domain *domain, const srp_plan_options *options, srp_task_plan **out);
+
+/* A PDDL problem read against a domain (STRIPS, typing, negative preconditions, equality, either,
+ * constants, action costs). Immutable: it may be used from many threads at once. It keeps its own copy
+ * of what it needs from the domain. */
+typedef struct srp_problem srp_problem;
+
+/* Reads the problem file at `path` / the NUL-terminated `text`. Returns SRP_E_INVALID_ARG (NULL),
+ * SRP_E_NOT_FOUND, SRP_E_IO (files), SRP_E_FORMAT ("path:line:column: what": syntax, a problem for
+ * another domain, unknown objects, types or predicates). */
+SRP_API srp_status srp_problem_load(const srp_domain *domain, const char *path, srp_problem **out);
+SRP_API srp_status srp_problem_parse(const srp_domain *domain, const char *text, srp_problem **out);
+SRP_API void srp_problem_destroy(srp_problem *problem);
+
+/* Solves `problem` in `domain` (the one it was read against): the srp_task_plan's actions carry
+ * names, texts and arguments (catalog ids -1, relations SRP_REL_NONE unless the domain is the
+ * built-in one). options may be NULL; planner, max_nodes, time_limit_s and max_state_bytes apply
+ * (with :action-costs, SRP_PLANNER_ASTAR minimises the total cost; BFS the number of actions).
+ * Returns SRP_E_INVALID_ARG (NULL, options->robot set, a domain other than the problem's),
+ * SRP_E_NO_SOLUTION, SRP_E_TIMEOUT. */
+SRP_API srp_status srp_plan_pddl(const srp_domain *domain, const srp_problem *problem,
+                                 const srp_plan_options *options, srp_task_plan **out);
 
 #endif /* SRP_SRP_PLAN_H */

@@ -2,6 +2,7 @@
 #include "scene/pddl_problem.hpp"
 
 #include "core/error.hpp"
+#include "scene/declared_goal.hpp"
 #include "scene/proximity.hpp"
 
 #include <algorithm>
@@ -40,20 +41,6 @@ struct Names {
   }
 };
 
-std::string describe(const Catalog& c, const GoalRelation& r) {
-  auto nm = [&](int id) {
-    const ObjectModel* m = c.find(id);
-    return (m ? m->name : std::string("?")) + " (id " + std::to_string(id) + ")";
-  };
-  switch (r.kind) {
-    case Kind::On: return "on(" + nm(r.child_id) + ", " + nm(r.parent_id) + ")";
-    case Kind::In: return "in(" + nm(r.child_id) + ", " + nm(r.parent_id) + ")";
-    case Kind::OnTable: return "on(" + nm(r.child_id) + ", table)";
-    case Kind::Near: return "near(" + nm(r.parent_id) + ", " + nm(r.child_id) + ")";
-  }
-  return "?";
-}
-
 // The goal's relations as catalog-id triples, from the goal graph plus the declared ones.
 std::vector<GoalRelation> goal_relations(const SceneGraph* goal, const ProblemOptions& o) {
   std::vector<GoalRelation> out;
@@ -80,29 +67,44 @@ void check_goal(const Catalog& catalog, const SceneGraph& init, const std::vecto
   std::set<int> present;
   for (const auto& n : init.nodes)
     if (n.kind == GraphNode::Kind::Object) present.insert(n.object_id);
-  std::map<int, GoalRelation> support;  // child -> its support goal
+  std::map<int, GoalRelation> support, near;  // child -> its support goal, its near goal
   for (const auto& r : goals) {
     for (int id : {r.child_id, r.parent_id}) {
       if (r.kind == Kind::OnTable && id == r.parent_id) continue;
       if (!catalog.find(id))
-        fail(SRP_E_NOT_FOUND, "goal " + describe(catalog, r) + ": object id " + std::to_string(id) + " is not in the catalog");
+        fail(SRP_E_NOT_FOUND, "goal " + describe_goal(catalog, r) + ": object id " + std::to_string(id) + " is not in the catalog");
       if (!present.count(id))
-        fail(SRP_E_NO_SOLUTION, "goal " + describe(catalog, r) + ": " + catalog.find(id)->name + " (id " +
+        fail(SRP_E_NO_SOLUTION, "goal " + describe_goal(catalog, r) + ": " + catalog.find(id)->name + " (id " +
                                     std::to_string(id) + ") is not in the initial scene");
     }
     if (r.kind != Kind::OnTable && r.child_id == r.parent_id)
-      fail(SRP_E_NO_SOLUTION, "goal " + describe(catalog, r) + " relates an object to itself");
+      fail(SRP_E_NO_SOLUTION, "goal " + describe_goal(catalog, r) + " relates an object to itself");
     if (r.kind == Kind::On && catalog.find(r.parent_id)->support != Support::On)
-      fail(SRP_E_NO_SOLUTION, "goal " + describe(catalog, r) + ": " + catalog.find(r.parent_id)->name +
+      fail(SRP_E_NO_SOLUTION, "goal " + describe_goal(catalog, r) + ": " + catalog.find(r.parent_id)->name +
                                   " does not support 'on' (catalog support type is not \"on\")");
     if (r.kind == Kind::In && catalog.find(r.parent_id)->support != Support::In)
-      fail(SRP_E_NO_SOLUTION, "goal " + describe(catalog, r) + ": " + catalog.find(r.parent_id)->name +
+      fail(SRP_E_NO_SOLUTION, "goal " + describe_goal(catalog, r) + ": " + catalog.find(r.parent_id)->name +
                                   " is not a container (catalog support type is not \"in\")");
-    if (r.kind == Kind::Near) continue;
+    if (r.kind == Kind::Near) {
+      // A child lies in one region at a time (default_domain.hpp).
+      auto [it, fresh] = near.emplace(r.child_id, r);
+      if (!fresh && it->second.parent_id != r.parent_id)
+        fail(SRP_E_NO_SOLUTION, "goal asks for both " + describe_goal(catalog, it->second) + " and " + describe_goal(catalog, r) +
+                                    " (an object lies near one parent)");
+      continue;
+    }
     auto [it, fresh] = support.emplace(r.child_id, r);
     if (!fresh && (it->second.kind != r.kind || it->second.parent_id != r.parent_id))
-      fail(SRP_E_NO_SOLUTION, "goal asks for both " + describe(catalog, it->second) + " and " + describe(catalog, r));
+      fail(SRP_E_NO_SOLUTION, "goal asks for both " + describe_goal(catalog, it->second) + " and " + describe_goal(catalog, r));
   }
+  // Near a parent it rests on or in, or near its own load: the region lies beside the parent.
+  for (const auto& [child, r] : near)
+    for (const auto& [a, b] : {std::pair<int, int>{child, r.parent_id}, std::pair<int, int>{r.parent_id, child}}) {
+      auto it = support.find(a);
+      if (it != support.end() && it->second.kind != Kind::OnTable && it->second.parent_id == b)
+        fail(SRP_E_NO_SOLUTION, "goal asks for both " + describe_goal(catalog, it->second) + " and " + describe_goal(catalog, r) +
+                                    " (near means beside, not on or in)");
+    }
   // Two items on one convex supporter cannot both stand on it.
   std::map<int, int> on_count;
   for (const auto& [child, r] : support)

@@ -3,7 +3,7 @@
 
 #include "core/error.hpp"
 
-#include <set>
+#include <map>
 
 namespace srp::task {
 
@@ -51,18 +51,17 @@ void validate_problem(const Domain& domain, const Problem& problem, const std::s
   if (!problem.domain_name.empty() && !domain.name.empty() && problem.domain_name != domain.name)
     fail(SRP_E_FORMAT, what + ": problem is for domain '" + problem.domain_name + "', the domain is '" +
                            domain.name + "'");
-  std::set<std::string> names;
-  auto type_of = [&](const std::string& obj) -> const std::string* {
-    for (const auto& o : problem.objects)
-      if (o.name == obj) return &o.type;
-    for (const auto& c : domain.constants)
-      if (c.name == obj) return &c.type;
-    return nullptr;
-  };
+  // Names -> types in a map: problems with 10 000 objects are checked in O(n log n).
+  std::map<std::string, const std::string*> types;
   for (const auto& o : problem.objects) {
     if (!domain.has_type(o.type)) fail(SRP_E_FORMAT, what + ": object '" + o.name + "' has unknown type '" + o.type + "'");
-    if (!names.insert(o.name).second) fail(SRP_E_FORMAT, what + ": object '" + o.name + "' is declared twice");
+    if (!types.emplace(o.name, &o.type).second) fail(SRP_E_FORMAT, what + ": object '" + o.name + "' is declared twice");
   }
+  for (const auto& c : domain.constants) types.emplace(c.name, &c.type);
+  auto type_of = [&](const std::string& obj) -> const std::string* {
+    auto it = types.find(obj);
+    return it == types.end() ? nullptr : it->second;
+  };
   auto check_atom = [&](const Atom& a, const char* section) {
     const PredicateDecl* p = domain.find_predicate(a.predicate);
     if (!p) fail(SRP_E_FORMAT, what + ": " + section + ": unknown predicate '" + a.predicate + "' in " + to_string(a));
