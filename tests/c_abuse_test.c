@@ -31,6 +31,7 @@ int main(int argc, char **argv) {
   section_scene();
   section_graph();
   section_plan();
+  section_goal();
   section_estimate();
   section_detect();
   section_robot();

@@ -164,6 +164,7 @@ void section_render(void);
 void section_scene(void);
 void section_graph(void);
 void section_plan(void);
+void section_goal(void);
 void section_estimate(void);
 void section_detect(void);
 void section_robot(void);

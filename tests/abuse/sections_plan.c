@@ -251,7 +251,7 @@ void section_plan(void) {
   char buf[8], path[4096];
   size_t needed = 0;
   static const poke bad_options[] = {
-      P_I32(srp_plan_options, planner, 3, "planner"),
+      P_I32(srp_plan_options, planner, 4, "planner"),
       P_I32(srp_plan_options, planner, -1, "planner"),
       P_I64(srp_plan_options, max_nodes, -1, "max_nodes"),
       P_I64(srp_plan_options, max_nodes, INT64_MIN, "max_nodes"),
