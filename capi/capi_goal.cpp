@@ -75,12 +75,8 @@ SRP_API srp_status srp_goal_parse(const srp_catalog* catalog, const char* text, 
     require_not_null(out, "out");
     require_not_null(catalog, "catalog");
     require_not_null(text, "text");
-    const std::string t(text);
-    const size_t first = t.find_first_not_of(" \t\r\n");
-    const bool json = first != std::string::npos && (t[first] == '[' || t[first] == '{');
     auto handle = std::make_unique<srp_goal>();
-    handle->relations = json ? srp::scene::parse_goal_json(t, catalog->catalog, "goal")
-                             : srp::scene::parse_goal_pddl(t, catalog->catalog, "goal");
+    handle->relations = srp::scene::parse_goal_text(text, catalog->catalog, "goal");
     *out = handle.release();
   });
 }

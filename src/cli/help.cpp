@@ -160,17 +160,22 @@ CommandDoc graph_doc() {
 
 CommandDoc plan_doc() {
   const task::SearchOptions search = scene::RearrangeOptions().search;
-  return {"plan", "--init A.json --goal B.json [options]",
-          "the pick/place plan that makes B's relations true, each step with the relation it establishes",
+  return {"plan", "--init A.json --goal B.json | --init A.json --goal-relations G.json | --domain D.pddl --problem P.pddl [options]",
+          "the pick/place plan that makes B's relations (or the declared ones, or a PDDL problem's goal) true",
           {},
-          joined({{"init", "A.json", "required", "the initial scene"},
-                  {"goal", "B.json", "required", "the goal scene"},
+          joined({{"init", "A.json", "required with --goal or --goal-relations", "the initial scene"},
+                  {"goal", "B.json", "--goal, --goal-relations or --problem", "the goal scene"},
+                  {"goal-relations", "G.json|G.pddl", "none",
+                   "declared goal: JSON [{\"on\": [\"mug\", \"plate\"]}, {\"in\": [\"cup\", \"tray\"]}, {\"near\": "
+                   "[\"can\", \"plate\"]}, {\"on_table\": \"bowl\"}] or PDDL (:goal (and (on mug plate) ...)); names or ids"},
+                  {"problem", "P.pddl", "none", "a PDDL problem for --domain (or the built-in domain); no scenes"},
                   {"catalog", "PATH|tableware", "the initial scene's \"catalog\", else tableware", "the objects"},
                   {"pddl", "DIR", "none", "write domain.pddl and problem.pddl"},
-                  {"planner", "bfs|astar|gbfs", "astar", "search"},
+                  {"planner", "bfs|astar|gbfs|lazy", "astar", "search (lazy: greedy with preferred operators, for 20+ objects)"},
                   {"domain", "D.pddl", "the built-in domain", "PDDL domain file"},
                   {"max-nodes", "N", num(double(search.max_nodes)), "distinct states stored at most (0: no limit)"},
-                  {"time-limit", "S", num(search.time_limit_s) + " s", "search time limit in seconds (<= 0: none)"},
+                  {"max-memory", "BYTES", num(double(search.max_memory_bytes)), "bytes of search states at most (0: no limit)"},
+                  {"time-limit", "S", num(search.time_limit_s) + " s", "time limit of the whole call in seconds (<= 0: none)"},
                   {"near", "PARENT_ID:CHILD_ID,...", "none", "declared goal near pairs (object ids)"}},
                  near_docs()),
           ""};

@@ -124,6 +124,12 @@ std::vector<GoalRelation> parse_goal_pddl(const std::string& text, const Catalog
   return out;
 }
 
+std::vector<GoalRelation> parse_goal_text(const std::string& text, const Catalog& catalog, const std::string& source) {
+  const size_t first = text.find_first_not_of(" \t\r\n");
+  const bool json = first != std::string::npos && (text[first] == '[' || text[first] == '{');
+  return json ? parse_goal_json(text, catalog, source) : parse_goal_pddl(text, catalog, source);
+}
+
 std::string describe_goal(const Catalog& c, const GoalRelation& r) {
   auto nm = [&](int id) {
     const ObjectModel* m = c.find(id);

@@ -19,6 +19,9 @@ namespace srp::scene {
 std::vector<GoalRelation> parse_goal_json(const std::string& text, const Catalog& catalog, const std::string& source);
 std::vector<GoalRelation> parse_goal_pddl(const std::string& text, const Catalog& catalog, const std::string& source);
 
+// JSON when the text starts with '[' or '{', else PDDL.
+std::vector<GoalRelation> parse_goal_text(const std::string& text, const Catalog& catalog, const std::string& source);
+
 // "on(mug (id 4), plate (id 2))"
 std::string describe_goal(const Catalog& catalog, const GoalRelation& r);
 

@@ -184,7 +184,9 @@ ActionSchema parse_action(const Reader& r, const Domain& d, const SExpr& e) {
   return a;
 }
 
-std::string read_file(const std::string& path, const char* what) {
+}  // namespace
+
+std::string read_text_file(const std::string& path, const char* what) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) fail(SRP_E_NOT_FOUND, std::string(what) + " '" + path + "' does not exist");
   if (std::filesystem::is_directory(path, ec)) fail(SRP_E_IO, std::string(what) + " '" + path + "' is a directory");
@@ -195,8 +197,6 @@ std::string read_file(const std::string& path, const char* what) {
   if (in.bad()) fail(SRP_E_IO, std::string(what) + " '" + path + "' could not be read");
   return ss.str();
 }
-
-}  // namespace
 
 Domain parse_domain(const std::string& text, const std::string& source) {
   const Reader r(source);
@@ -308,10 +308,10 @@ Problem parse_problem(const std::string& text, const std::string& source, const 
   return p;
 }
 
-Domain load_domain_file(const std::string& path) { return parse_domain(read_file(path, "PDDL domain file"), path); }
+Domain load_domain_file(const std::string& path) { return parse_domain(read_text_file(path, "PDDL domain file"), path); }
 
 Problem load_problem_file(const std::string& path, const Domain& domain) {
-  return parse_problem(read_file(path, "PDDL problem file"), path, domain);
+  return parse_problem(read_text_file(path, "PDDL problem file"), path, domain);
 }
 
 }  // namespace srp::task

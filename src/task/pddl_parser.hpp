@@ -16,6 +16,9 @@ Domain parse_domain(const std::string& text, const std::string& source);
 // Checked against `domain`: object types, predicates, arity and argument types.
 Problem parse_problem(const std::string& text, const std::string& source, const Domain& domain);
 
+// A whole text file; SRP_E_NOT_FOUND / SRP_E_IO naming `what` and the path.
+std::string read_text_file(const std::string& path, const char* what);
+
 // Read a file (SRP_E_NOT_FOUND / SRP_E_IO) and parse it.
 Domain load_domain_file(const std::string& path);
 Problem load_problem_file(const std::string& path, const Domain& domain);
