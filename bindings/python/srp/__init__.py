@@ -27,7 +27,7 @@ from .catalog import Catalog, CatalogOptions, RenderOptions, render, tableware_w
 from .scene import Detection, EstimateOptions, Frame, ObjectPose, Scene, estimate
 from .detect import Detections, Detector, DetectorOptions, detect
 from .graph import SceneGraph, SceneGraphOptions
-from .plan import Domain, PlanOptions, TaskPlan, plan
+from .plan import Domain, Goal, PlanOptions, Problem, TaskPlan, plan, plan_goal, plan_pddl
 from .robot import Robot
 from .execute import Controller, ExecuteOptions, ExecutionReport, SimOptions, SimRobot, execute
 
@@ -43,7 +43,7 @@ __all__ = sorted(_constants) + [
     "Catalog", "CatalogOptions", "RenderOptions", "render", "tableware_write",
     "Scene", "ObjectPose", "Frame", "Detection", "EstimateOptions", "estimate",
     "Detector", "DetectorOptions", "Detections", "detect",
-    "SceneGraph", "SceneGraphOptions", "Domain", "PlanOptions", "TaskPlan", "plan", "Robot",
+    "SceneGraph", "SceneGraphOptions", "Domain", "Goal", "PlanOptions", "Problem", "TaskPlan", "plan", "plan_goal", "plan_pddl", "Robot",
     "Controller", "ExecuteOptions", "ExecutionReport", "SimOptions", "SimRobot", "execute",
 ]
 

@@ -75,6 +75,11 @@ SRP_GRIPPER_OPEN = 2
 SRP_PLANNER_BFS = 0
 SRP_PLANNER_ASTAR = 1
 SRP_PLANNER_GBFS = 2
+SRP_PLANNER_LAZY = 3
+SRP_GOAL_ON = 0
+SRP_GOAL_IN = 1
+SRP_GOAL_ON_TABLE = 2
+SRP_GOAL_NEAR = 3
 
 SRP_MODE_6DOF = 0
 SRP_MODE_3DOF = 1
@@ -91,6 +96,7 @@ srp_node_kind = c_int32
 srp_relation = c_int32
 srp_joint_type = c_int32
 srp_planner = c_int32
+srp_goal_kind = c_int32
 srp_segment_kind = c_int32
 srp_gripper_command = c_int32
 srp_pose_mode = c_int32
@@ -122,6 +128,14 @@ class srp_domain(Structure):
 
 
 class srp_task_plan(Structure):
+    """Opaque."""
+
+
+class srp_goal(Structure):
+    """Opaque."""
+
+
+class srp_problem(Structure):
     """Opaque."""
 
 
@@ -237,7 +251,8 @@ class srp_plan_options(Structure):
                 ("use_table_from_base", c_int32), ("table_from_base", srp_pose),
                 ("table_size_x", c_double), ("table_size_y", c_double),
                 ("velocity_scale", c_double), ("motion_time_limit_s", c_double),
-                ("motion_seed", c_uint64), ("max_replans", c_int32)]
+                ("motion_seed", c_uint64), ("max_replans", c_int32),
+                ("max_state_bytes", c_int64)]
 
 
 class srp_plan_action(Structure):
@@ -251,7 +266,12 @@ class srp_plan_action(Structure):
 
 class srp_plan_stats(Structure):
     _fields_ = [("struct_size", c_uint32), ("expanded", c_int64), ("generated", c_int64),
-                ("seconds", c_double), ("ground_actions", c_int64), ("ground_facts", c_int64)]
+                ("seconds", c_double), ("ground_actions", c_int64), ("ground_facts", c_int64),
+                ("plan_cost", c_int64), ("state_bytes", c_int64)]
+
+
+class srp_goal_relation(Structure):
+    _fields_ = [("kind", srp_goal_kind), ("child_id", c_int32), ("parent_id", c_int32)]
 
 
 class srp_action_motion(Structure):
@@ -428,6 +448,19 @@ FUNCTIONS = [
     ("srp_task_plan_segment_points", srp_status, [P(srp_task_plan), c_int32, c_int32, P(c_double),
                                                   P(c_double), P(c_double), c_int32]),
     ("srp_task_plan_replans", srp_status, [P(srp_task_plan), P(c_int32)]),
+    # declared goals and PDDL problems
+    ("srp_goal_create", srp_status, [P(srp_goal_relation), c_int32, P(P(srp_goal))]),
+    ("srp_goal_parse", srp_status, [P(srp_catalog), c_char_p, P(P(srp_goal))]),
+    ("srp_goal_destroy", None, [P(srp_goal)]),
+    ("srp_goal_relation_count", srp_status, [P(srp_goal), P(c_int32)]),
+    ("srp_goal_relation_at", srp_status, [P(srp_goal), c_int32, P(srp_goal_relation)]),
+    ("srp_plan_goal", srp_status, [P(srp_catalog), P(srp_scene), P(srp_goal), P(srp_domain),
+                                   P(srp_plan_options), P(P(srp_task_plan))]),
+    ("srp_problem_load", srp_status, [P(srp_domain), c_char_p, P(P(srp_problem))]),
+    ("srp_problem_parse", srp_status, [P(srp_domain), c_char_p, P(P(srp_problem))]),
+    ("srp_problem_destroy", None, [P(srp_problem)]),
+    ("srp_plan_pddl", srp_status, [P(srp_domain), P(srp_problem), P(srp_plan_options),
+                                   P(P(srp_task_plan))]),
     # perception
     ("srp_estimate_options_init", None, [P(srp_estimate_options)]),
     ("srp_estimate", srp_status, [P(srp_catalog), P(srp_frame), P(srp_detection), c_size_t, c_int32,

@@ -173,3 +173,88 @@ def plan(catalog: Catalog, initial: Scene, goal: Scene, domain: Optional[Domain]
             handle_arg(goal, Scene, "plan: goal"), handle_arg(domain, Domain, "plan: domain", True))
     check(lib().srp_plan(*args, options, ctypes.byref(out)))
     return TaskPlan._adopt(out)
+
+
+class Goal(Handle):
+    """srp_goal: declared goal relations (immutable; may be shared between threads)."""
+
+    _ctype = _ffi.srp_goal
+    _destroy = "srp_goal_destroy"
+
+    @classmethod
+    def create(cls, relations: Sequence[Tuple[int, int, int]]) -> Goal:
+        """srp_goal_create from [(kind SRP_GOAL_*, child_id, parent_id), ...]."""
+        arr = (_ffi.srp_goal_relation * max(1, len(relations)))()
+        for i, (kind, child, parent) in enumerate(relations):
+            arr[i] = _ffi.srp_goal_relation(int(kind), int(child), int(parent))
+        out = cls._out()
+        check(lib().srp_goal_create(arr, len(relations), ctypes.byref(out)))
+        return cls._adopt(out)
+
+    @classmethod
+    def parse(cls, catalog: Catalog, text_: str) -> Goal:
+        """srp_goal_parse: JSON ([{"on": ["mug", "plate"]}, ...]) or PDDL ((:goal (and ...)))."""
+        out = cls._out()
+        check(lib().srp_goal_parse(handle_arg(catalog, Catalog, "Goal.parse: catalog"), text_.encode(),
+                                   ctypes.byref(out)))
+        return cls._adopt(out)
+
+    def relation_count(self) -> int:
+        """srp_goal_relation_count."""
+        return get_count(lib().srp_goal_relation_count, self._handle)
+
+    __len__ = relation_count
+
+    def relation(self, index: int) -> Tuple[int, int, int]:
+        """srp_goal_relation_at: (kind, child_id, parent_id)."""
+        r = _ffi.srp_goal_relation()
+        check(lib().srp_goal_relation_at(self._handle, int(index), ctypes.byref(r)))
+        return r.kind, r.child_id, r.parent_id
+
+
+class Problem(Handle):
+    """srp_problem: a PDDL problem read against a Domain (immutable)."""
+
+    _ctype = _ffi.srp_problem
+    _destroy = "srp_problem_destroy"
+
+    @classmethod
+    def load(cls, domain: Domain, path: PathLike) -> Problem:
+        """srp_problem_load: a PDDL problem file."""
+        out = cls._out()
+        check(lib().srp_problem_load(handle_arg(domain, Domain, "Problem.load: domain"), path_arg(path),
+                                     ctypes.byref(out)))
+        return cls._adopt(out)
+
+    @classmethod
+    def parse(cls, domain: Domain, text_: str) -> Problem:
+        """srp_problem_parse: PDDL problem text."""
+        out = cls._out()
+        check(lib().srp_problem_parse(handle_arg(domain, Domain, "Problem.parse: domain"), text_.encode(),
+                                      ctypes.byref(out)))
+        return cls._adopt(out)
+
+
+def _options_arg(options: Optional[PlanOptions], what: str) -> Optional[PlanOptions]:
+    if options is not None and not isinstance(options, PlanOptions):
+        raise bad(what + ": options must be srp.PlanOptions")
+    return options
+
+
+def plan_goal(catalog: Catalog, initial: Scene, goal: Goal, domain: Optional[Domain] = None,
+              options: Optional[PlanOptions] = None) -> TaskPlan:
+    """srp_plan_goal: a TaskPlan from the initial Scene until the declared Goal holds."""
+    out = TaskPlan._out()
+    args = (handle_arg(catalog, Catalog, "plan_goal: catalog"), handle_arg(initial, Scene, "plan_goal: initial"),
+            handle_arg(goal, Goal, "plan_goal: goal"), handle_arg(domain, Domain, "plan_goal: domain", True))
+    check(lib().srp_plan_goal(*args, _options_arg(options, "plan_goal"), ctypes.byref(out)))
+    return TaskPlan._adopt(out)
+
+
+def plan_pddl(domain: Domain, problem: Problem, options: Optional[PlanOptions] = None) -> TaskPlan:
+    """srp_plan_pddl: a TaskPlan for a PDDL Problem in its Domain."""
+    out = TaskPlan._out()
+    check(lib().srp_plan_pddl(handle_arg(domain, Domain, "plan_pddl: domain"),
+                              handle_arg(problem, Problem, "plan_pddl: problem"),
+                              _options_arg(options, "plan_pddl"), ctypes.byref(out)))
+    return TaskPlan._adopt(out)

@@ -87,6 +87,12 @@ pub type srp_planner = i32;
 pub const SRP_PLANNER_BFS: srp_planner = 0;
 pub const SRP_PLANNER_ASTAR: srp_planner = 1;
 pub const SRP_PLANNER_GBFS: srp_planner = 2;
+pub const SRP_PLANNER_LAZY: srp_planner = 3;
+pub type srp_goal_kind = i32;
+pub const SRP_GOAL_ON: srp_goal_kind = 0;
+pub const SRP_GOAL_IN: srp_goal_kind = 1;
+pub const SRP_GOAL_ON_TABLE: srp_goal_kind = 2;
+pub const SRP_GOAL_NEAR: srp_goal_kind = 3;
 pub type srp_segment_kind = i32;
 pub const SRP_SEGMENT_TRANSIT: srp_segment_kind = 0;
 pub const SRP_SEGMENT_APPROACH: srp_segment_kind = 1;
@@ -122,6 +128,8 @@ opaque!(
     srp_scene_graph,
     srp_domain,
     srp_task_plan,
+    srp_goal,
+    srp_problem,
     srp_robot,
     srp_execution_report,
     srp_sim_robot,
@@ -234,6 +242,7 @@ c_structs! {
         pub motion_time_limit_s: f64,
         pub motion_seed: u64,
         pub max_replans: i32,
+        pub max_state_bytes: i64,
     }
     pub struct srp_plan_action {
         pub struct_size: u32, pub name: *const c_char, pub text: *const c_char,
@@ -245,6 +254,10 @@ c_structs! {
     pub struct srp_plan_stats {
         pub struct_size: u32, pub expanded: i64, pub generated: i64, pub seconds: f64,
         pub ground_actions: i64, pub ground_facts: i64,
+        pub plan_cost: i64, pub state_bytes: i64,
+    }
+    pub struct srp_goal_relation {
+        pub kind: srp_goal_kind, pub child_id: i32, pub parent_id: i32,
     }
     pub struct srp_action_motion {
         pub struct_size: u32,
@@ -520,6 +533,33 @@ extern "C" {
         capacity_points: i32,
     ) -> srp_status;
     pub fn srp_task_plan_replans(plan: *const srp_task_plan, out: *mut i32) -> srp_status;
+
+    pub fn srp_goal_create(
+        relations: *const srp_goal_relation,
+        num_relations: i32,
+        out: *mut *mut srp_goal,
+    ) -> srp_status;
+    pub fn srp_goal_parse(catalog: *const srp_catalog, text: *const c_char, out: *mut *mut srp_goal) -> srp_status;
+    pub fn srp_goal_destroy(goal: *mut srp_goal);
+    pub fn srp_goal_relation_count(goal: *const srp_goal, out_count: *mut i32) -> srp_status;
+    pub fn srp_goal_relation_at(goal: *const srp_goal, index: i32, out: *mut srp_goal_relation) -> srp_status;
+    pub fn srp_plan_goal(
+        catalog: *const srp_catalog,
+        initial: *const srp_scene,
+        goal: *const srp_goal,
+        domain: *const srp_domain,
+        options: *const srp_plan_options,
+        out: *mut *mut srp_task_plan,
+    ) -> srp_status;
+    pub fn srp_problem_load(domain: *const srp_domain, path: *const c_char, out: *mut *mut srp_problem) -> srp_status;
+    pub fn srp_problem_parse(domain: *const srp_domain, text: *const c_char, out: *mut *mut srp_problem) -> srp_status;
+    pub fn srp_problem_destroy(problem: *mut srp_problem);
+    pub fn srp_plan_pddl(
+        domain: *const srp_domain,
+        problem: *const srp_problem,
+        options: *const srp_plan_options,
+        out: *mut *mut srp_task_plan,
+    ) -> srp_status;
 
     pub fn srp_estimate_options_init(options: *mut srp_estimate_options);
     pub fn srp_estimate(

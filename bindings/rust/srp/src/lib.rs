@@ -36,6 +36,7 @@ mod catalog;
 mod detect;
 mod error;
 mod execute;
+mod goal;
 mod graph;
 mod plan;
 mod robot;
@@ -52,6 +53,7 @@ pub use execute::{
     execute, Controller, ExecuteOptions, ExecutionReport, ExecutionStep, ExecutionSummary, Reporting, SimOptions,
     SimRobot,
 };
+pub use goal::{plan_goal, plan_pddl, Goal, GoalRelation, Problem};
 pub use graph::{GraphEdge, GraphNode, SceneGraph, SceneGraphOptions};
 pub use plan::{plan, ActionMotion, Domain, MotionSegment, PlanAction, PlanOptions, PlanStats, TaskPlan, Trajectory};
 pub use robot::{JointInfo, Robot, RobotInfo};

@@ -100,14 +100,12 @@ handle!(
 unsafe impl Send for TaskPlan {}
 unsafe impl Sync for TaskPlan {}
 
-/// srp_plan: from `initial` to the relations of `goal`; domain None = built-in.
-pub fn plan(
-    catalog: &Catalog,
-    initial: &Scene,
-    goal: &Scene,
-    domain: Option<&Domain>,
+/// Calls `f` with the raw srp_plan_options of `options` (NULL for None), its pointer fields set to
+/// locals that live for the call.
+pub(crate) fn with_raw_options<T>(
     options: Option<&PlanOptions<'_>>,
-) -> Result<TaskPlan> {
+    f: impl FnOnce(*const sys::srp_plan_options) -> T,
+) -> T {
     let mut graph_pairs = Vec::new();
     let graph = options.and_then(|o| o.graph.as_ref()).map(|g| g.to_raw(&mut graph_pairs));
     let goal_pairs = options.map(|o| flat_pairs(&o.goal_near_pairs)).unwrap_or_default();
@@ -119,11 +117,23 @@ pub fn plan(
         r.robot = o.robot.map_or(ptr::null(), |robot| robot.as_ptr() as *const _);
         r
     });
-    let o = raw.as_ref().map_or(ptr::null(), |r| r as *const _);
+    f(raw.as_ref().map_or(ptr::null(), |r| r as *const _))
+}
+
+/// srp_plan: from `initial` to the relations of `goal`; domain None = built-in.
+pub fn plan(
+    catalog: &Catalog,
+    initial: &Scene,
+    goal: &Scene,
+    domain: Option<&Domain>,
+    options: Option<&PlanOptions<'_>>,
+) -> Result<TaskPlan> {
     let d = domain.map_or(ptr::null(), |d| d.as_ptr() as *const _);
     let mut out = ptr::null_mut();
     // SAFETY: the option pointers point into locals alive for the call.
-    check(unsafe { sys::srp_plan(catalog.as_ptr(), initial.as_ptr(), goal.as_ptr(), d, o, &mut out) })?;
+    check(with_raw_options(options, |o| unsafe {
+        sys::srp_plan(catalog.as_ptr(), initial.as_ptr(), goal.as_ptr(), d, o, &mut out)
+    }))?;
     TaskPlan::from_out(out)
 }
 
