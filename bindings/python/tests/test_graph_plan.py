@@ -118,3 +118,29 @@ def test_plan_bad_input(catalog, tray, tmp_path):
         srp.PlanOptions(goal_near_pairs=[1, 2, 3])
     with pytest.raises(srp.InvalidArgError, match="srp.Domain"):
         srp.plan(catalog, init, goal, domain="x")
+
+
+def test_declared_goal_and_pddl_problem(catalog, tray):
+    init, _ = tray
+    with srp.SceneGraph.build(catalog, init) as gi:
+        init_support = _supports(gi)
+    text = '[{"in": ["plate", "tray"]}, {"on": ["bowl", "plate"]}, {"on_table": "mug"}]'
+    with srp.Goal.parse(catalog, text) as goal:
+        assert len(goal) == 3
+        assert goal.relation(0) == (srp.SRP_GOAL_IN, 2, 1)
+        opts = srp.PlanOptions(planner=srp.SRP_PLANNER_LAZY, max_state_bytes=1 << 26)
+        with srp.plan_goal(catalog, init, goal, options=opts) as p:
+            final = _replay(init_support, p)
+            assert final[2] == (srp.SRP_REL_IN, 1) and final[3] == (srp.SRP_REL_ON, 2)
+            assert len(p) == 4 and p.stats().plan_cost == 4
+            problem_text = p.problem_pddl()
+    with srp.Goal.create([(srp.SRP_GOAL_IN, 4, 1), (srp.SRP_GOAL_ON, 4, 2)]) as bad:
+        with pytest.raises(srp.NoSolutionError, match="both"):
+            srp.plan_goal(catalog, init, bad)
+    with srp.Goal.create([]) as empty, srp.plan_goal(catalog, init, empty) as p:
+        assert len(p) == 0
+    with srp.Domain.default() as d, srp.Problem.parse(d, problem_text) as pr:
+        with srp.plan_pddl(d, pr, srp.PlanOptions(planner=srp.SRP_PLANNER_BFS)) as p:
+            assert len(p) == 4
+        with pytest.raises(srp.FormatError, match="unknown object"):
+            srp.Problem.parse(d, problem_text.replace("(ontable mug)", "(ontable spoon)"))
