@@ -49,20 +49,33 @@ const char* kBlocks = R"(
     :effect (and (holding ?x) (clear ?y) (not (clear ?x)) (not (handempty)) (not (on ?x ?y)))))
 )";
 
-// Applies a ground plan with set semantics of atoms: preconditions must hold, delete then add.
-bool replay(const Domain& d, const Problem& p, const GroundTask& t, const std::vector<int>& plan) {
+// Applies a ground plan with set semantics of atoms, from the schemas (not the ground task's fact
+// lists): positive preconditions must hold, negative ones must not, equalities must; delete then
+// add. `cost` (may be null) gets the summed action costs.
+bool replay(const Domain& d, const Problem& p, const GroundTask& t, const std::vector<int>& plan, long* cost = nullptr) {
   std::set<Atom> s(p.init.begin(), p.init.end());
+  if (cost) *cost = 0;
   for (int ai : plan) {
     const GroundAction& a = t.actions[size_t(ai)];
     const ActionSchema& sc = d.actions[size_t(a.schema)];
+    auto name = [&](const std::string& x) {
+      for (size_t k = 0; k < sc.params.size(); ++k)
+        if (x == sc.params[k].name) return t.objects[size_t(a.args[k])];
+      return x;
+    };
     auto inst = [&](Atom at) {
-      for (auto& x : at.args)
-        for (size_t k = 0; k < sc.params.size(); ++k)
-          if (x == sc.params[k].name) x = t.objects[size_t(a.args[k])];
+      for (auto& x : at.args) x = name(x);
       return at;
     };
     for (const auto& pre : sc.preconditions)
       if (!s.count(inst(pre))) return false;
+    for (const auto& pre : sc.neg_preconditions)
+      if (s.count(inst(pre))) return false;
+    for (const auto& [x, y] : sc.equal)
+      if (name(x) != name(y)) return false;
+    for (const auto& [x, y] : sc.not_equal)
+      if (name(x) == name(y)) return false;
+    if (cost) *cost += sc.cost;
     for (const auto& e : sc.del_effects) s.erase(inst(e));
     for (const auto& e : sc.add_effects) s.insert(inst(e));
   }
@@ -178,4 +191,127 @@ TEST(Pddl, ExhaustedSearchIsUnsolvable) {
     EXPECT_EQ(r.status, SearchStatus::Unsolvable) << to_string(pl);
     EXPECT_GT(r.generated, 3u);
   }
+}
+
+// Negative preconditions (static and fluent), equality, either-types, constants and action costs:
+// flying depot -> c is one action of cost 10, driving depot -> a -> b -> c three of cost 1 (the
+// shorter road through x is blocked, and a place once visited is not driven into again).
+const char* kRoads = R"(
+(define (domain roads)
+  (:requirements :strips :typing :negative-preconditions :equality :action-costs)
+  (:types place vehicle - object truck car - vehicle)
+  (:constants depot - place)
+  (:predicates (at ?v - vehicle ?p - place) (road ?a - place ?b - place) (blocked ?p - place) (visited ?p - place))
+  (:functions (total-cost) - number)
+  (:action drive :parameters (?v - (either truck car) ?a - place ?b - place)
+    :precondition (and (at ?v ?a) (road ?a ?b) (not (blocked ?b)) (not (visited ?b)) (not (= ?a ?b)))
+    :effect (and (not (at ?v ?a)) (at ?v ?b) (visited ?b) (increase (total-cost) 1)))
+  (:action fly :parameters (?v - vehicle ?b - place)
+    :precondition (and (at ?v depot) (not (= ?b depot)))
+    :effect (and (not (at ?v depot)) (at ?v ?b) (visited ?b) (increase (total-cost) 10))))
+)";
+
+const char* kRoadsProblem = R"(
+(define (problem trip) (:domain roads)
+  (:objects a b c x - place t - truck)
+  (:init (= (total-cost) 0) (at t depot) (visited depot) (road depot a) (road a b) (road b c) (road a a)
+         (road depot x) (road x c) (blocked x))
+  (:goal (at t c))
+  (:metric minimize (total-cost)))
+)";
+
+TEST(Pddl, NegativePreconditionsEqualityEitherAndActionCosts) {
+  const Domain d = parse_domain(kRoads, "roads.pddl");
+  EXPECT_TRUE(d.action_costs);
+  EXPECT_EQ(write_domain(parse_domain(write_domain(d), "written")), write_domain(d));
+  const Problem p = parse_problem(kRoadsProblem, "trip.pddl", d);
+  EXPECT_TRUE(p.minimize_cost);
+  EXPECT_TRUE(parse_problem(write_problem(p), "written", d) == p) << write_problem(p);
+  const GroundResult g = ground(d, p);
+  for (const auto& a : g.task.actions) {
+    const std::string n = g.task.action_name(a);
+    EXPECT_NE(n, "(drive t a a)");  // (not (= ?a ?b))
+    EXPECT_EQ(n.find("(drive t depot x)"), std::string::npos);  // x is blocked (static)
+  }
+  long cost = 0;
+  SearchOptions o;
+  o.planner = Planner::BFS;  // fewest actions: fly
+  SearchResult r = search(g.task, o);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_TRUE(replay(d, p, g.task, r.plan, &cost));
+  EXPECT_EQ(r.plan.size(), 1u);
+  EXPECT_EQ(cost, 10);
+  for (Planner pl : {Planner::AStar, Planner::Lazy}) {  // cheapest: three drives
+    o.planner = pl;
+    r = search(g.task, o);
+    ASSERT_EQ(r.status, SearchStatus::Solved) << to_string(pl);
+    EXPECT_TRUE(replay(d, p, g.task, r.plan, &cost)) << to_string(pl);
+    EXPECT_EQ(cost, 3) << to_string(pl);
+    EXPECT_EQ(r.cost, 3) << to_string(pl);
+  }
+  // Visited places are not driven into again: with c visited and no flight, c is unreachable by
+  // driving (a fluent negative precondition the relaxation ignores, the search does not).
+  const Problem q = parse_problem(
+      "(define (problem q) (:domain roads) (:objects a c - place t - truck)"
+      " (:init (at t a) (visited a) (visited c) (road a c)) (:goal (at t c)))", "q", d);
+  const GroundResult gq = ground(d, q);
+  EXPECT_TRUE(gq.unreachable_goal.empty());
+  for (Planner pl : {Planner::BFS, Planner::AStar, Planner::Lazy}) {
+    o.planner = pl;
+    EXPECT_EQ(search(gq.task, o).status, SearchStatus::Unsolvable) << to_string(pl);
+  }
+}
+
+TEST(Pddl, ExtendedSubsetErrors) {
+  const std::string head = "(define (domain r) (:requirements :strips :action-costs) (:predicates (p ?x))";
+  std::string m = error_of([&] { parse_domain(head + " (:functions (total-cost) - number) (:action a :parameters (?x)"
+                                             " :precondition (p ?x) :effect (increase (total-cost) (dist ?x))))", "r.pddl"); },
+                           SRP_E_FORMAT);
+  EXPECT_NE(m.find("r.pddl:1:"), std::string::npos) << m;
+  EXPECT_NE(m.find("constant"), std::string::npos) << m;
+  m = error_of([&] { parse_domain(head + " (:action a :parameters (?x) :precondition (p ?x) :effect (increase (total-cost) 2)))", "r.pddl"); },
+               SRP_E_FORMAT);
+  EXPECT_NE(m.find(":functions"), std::string::npos) << m;
+  m = error_of([&] { parse_domain(head + " (:action a :parameters (?x - (either a b)) :precondition (p ?x) :effect (p ?x)))", "r.pddl"); },
+               SRP_E_FORMAT);
+  EXPECT_NE(m.find("unknown type '(either a b)'"), std::string::npos) << m;
+  m = error_of([&] { parse_domain(head + " (:action a :parameters (?x) :precondition (or (p ?x)) :effect (p ?x)))", "r.pddl"); },
+               SRP_E_FORMAT);
+  EXPECT_NE(m.find("'or' is not supported"), std::string::npos) << m;
+  m = error_of([&] { parse_domain(head + " (:action a :parameters (?x) :precondition (= ?x ?y) :effect (p ?x)))", "r.pddl"); },
+               SRP_E_FORMAT);
+  EXPECT_NE(m.find("'?y'"), std::string::npos) << m;
+  const Domain d = parse_domain(kRoads, "roads.pddl");
+  m = error_of([&] { parse_problem("(define (problem q) (:domain roads) (:objects t - truck) (:goal (not (at t depot))))", "q.pddl", d); },
+               SRP_E_FORMAT);
+  EXPECT_NE(m.find("q.pddl:1:"), std::string::npos) << m;
+  m = error_of([&] { parse_problem("(define (problem q) (:domain roads) (:objects t - truck) (:goal (at t depot)) (:metric maximize (total-cost)))", "q.pddl", d); },
+               SRP_E_FORMAT);
+  EXPECT_NE(m.find("minimize"), std::string::npos) << m;
+}
+
+// 10 000 objects: the problem is read and checked in well under a second, and the call ends with
+// a status within its time limit (grounding checks the clock), never an unbounded call.
+TEST(Pddl, TenThousandObjectsEndWithinTheTimeLimit) {
+  const Domain d = parse_domain(kRoads, "roads.pddl");
+  std::string text = "(define (problem big) (:domain roads) (:objects t - truck";
+  for (int i = 0; i < 10000; ++i) text += " p" + std::to_string(i);
+  text += " - place) (:init (at t depot)";
+  for (int i = 0; i < 10000; ++i) text += " (road depot p" + std::to_string(i) + ") (road p" + std::to_string(i) + " depot)";
+  text += ") (:goal (and (at t p9999) (visited p5000))))";
+  const Problem p = parse_problem(text, "big.pddl", d);
+  EXPECT_EQ(p.objects.size(), 10001u);
+  const Deadline deadline{Deadline::Clock::now(), 0.5};
+  try {
+    const GroundResult g = ground(d, p, 2000000, &deadline);
+    SearchOptions o;
+    o.planner = Planner::Lazy;
+    o.time_limit_s = 0.5;
+    o.started = deadline.start;
+    const SearchResult r = search(g.task, o);
+    EXPECT_TRUE(r.status == SearchStatus::Solved || r.status == SearchStatus::TimeLimit) << to_string(r.status);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), SRP_E_TIMEOUT) << e.what();
+  }
+  EXPECT_LT(deadline.elapsed_s(), 0.5 * 1.5 + 1.0);  // the limit, plus slack for a loaded machine
 }

@@ -45,6 +45,8 @@ struct LiftedAtom {
 };
 struct PreparedSchema {
   std::vector<LiftedAtom> pre;       // join order
+  std::vector<LiftedAtom> neg;       // negative preconditions
+  std::vector<std::pair<Term, Term>> equal, not_equal;
   std::vector<LiftedAtom> add, del;
   std::vector<std::vector<char>> allowed;  // [param][object]: object has the parameter's type
   size_t num_params = 0;
@@ -74,6 +76,7 @@ class Grounder {
       for (size_t s = 0; s < schemas_.size(); ++s) {
         std::vector<int> binding(schemas_[s].num_params, -1);
         enumerate(int(s), 0, binding, [&](const std::vector<int>& args) {
+          if (!admissible(schemas_[s], args)) return;
           std::vector<int> key{int(s)};
           key.insert(key.end(), args.begin(), args.end());
           if (!seen_actions_.insert(key).second) return;
@@ -120,6 +123,12 @@ class Grounder {
       }
       return la;
     };
+    const auto term = [&](const std::string& x) {
+      return x[0] == '?' ? Term{true, param_index.at(x)} : Term{false, object_index_.at(x)};
+    };
+    for (const auto& [x, y] : a.equal) ps.equal.emplace_back(term(x), term(y));
+    for (const auto& [x, y] : a.not_equal) ps.not_equal.emplace_back(term(x), term(y));
+    for (const auto& at : a.neg_preconditions) ps.neg.push_back(lift(at));
     std::vector<LiftedAtom> pre;
     for (const auto& at : a.preconditions) pre.push_back(lift(at));
     for (const auto& at : a.add_effects) ps.add.push_back(lift(at));
@@ -150,6 +159,17 @@ class Grounder {
       ps.pre.push_back(pre[size_t(best)]);
     }
     return ps;
+  }
+  // Equality and the negative preconditions on static predicates (fixed by the initial state).
+  bool admissible(const PreparedSchema& ps, const std::vector<int>& args) const {
+    const auto value = [&](const Term& t) { return t.is_param ? args[size_t(t.index)] : t.index; };
+    for (const auto& [a, b] : ps.equal)
+      if (value(a) != value(b)) return false;
+    for (const auto& [a, b] : ps.not_equal)
+      if (value(a) == value(b)) return false;
+    for (const auto& la : ps.neg)
+      if (!fluent_.count(la.pred) && facts_.count(instantiate(la, args))) return false;
+    return true;
   }
   std::vector<int> instantiate(const LiftedAtom& la, const std::vector<int>& args) const {
     std::vector<int> t{la.pred};
@@ -243,12 +263,18 @@ class Grounder {
       ga.args.assign(key.begin() + 1, key.end());
       for (const auto& la : ps.pre)
         if (fluent_.count(la.pred)) ga.pre.push_back(fact_id.at(instantiate(la, ga.args)));
+      for (const auto& la : ps.neg) {
+        if (!fluent_.count(la.pred)) continue;  // decided by admissible()
+        auto it = fact_id.find(instantiate(la, ga.args));
+        if (it != fact_id.end()) ga.pre_false.push_back(it->second);  // else never true
+      }
+      ga.cost = domain_.actions[size_t(key[0])].cost;
       for (const auto& la : ps.add) ga.add.push_back(fact_id.at(instantiate(la, ga.args)));
       for (const auto& la : ps.del) {
         auto it = fact_id.find(instantiate(la, ga.args));
         if (it != fact_id.end()) ga.del.push_back(it->second);
       }
-      for (auto* v : {&ga.pre, &ga.add, &ga.del}) {
+      for (auto* v : {&ga.pre, &ga.pre_false, &ga.add, &ga.del}) {
         std::sort(v->begin(), v->end());
         v->erase(std::unique(v->begin(), v->end()), v->end());
       }

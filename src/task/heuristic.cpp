@@ -43,7 +43,8 @@ int RelaxedHeuristic::evaluate(const uint64_t* state, std::vector<int>* preferre
     }
   std::make_heap(heap_.begin(), heap_.end(), cmp);
   auto apply = [&](int a) {
-    const int c = action_cost_[size_t(a)] + std::max(1, task_.actions[size_t(a)].cost);
+    const int own = task_.actions[size_t(a)].cost;
+    const int c = action_cost_[size_t(a)] + (kind_ == Kind::Max ? own : std::max(1, own));
     for (int g : task_.actions[size_t(a)].add)
       if (c < cost_[size_t(g)]) {
         cost_[size_t(g)] = c;
@@ -63,9 +64,14 @@ int RelaxedHeuristic::evaluate(const uint64_t* state, std::vector<int>* preferre
     if (c > cost_[size_t(f)]) continue;  // stale entry
     if (c > 0 && std::binary_search(task_.goal.begin(), task_.goal.end(), f)) --goals_left;
     for (int a : pre_of_[size_t(f)]) {
-      action_cost_[size_t(a)] += c;
+      action_cost_[size_t(a)] = kind_ == Kind::Max ? std::max(action_cost_[size_t(a)], c) : action_cost_[size_t(a)] + c;
       if (--unsat_[size_t(a)] == 0) apply(a);
     }
+  }
+  if (kind_ == Kind::Max) {
+    int m = 0;
+    for (int g : task_.goal) m = std::max(m, cost_[size_t(g)]);
+    return m;
   }
   if (kind_ == Kind::Add) {
     long sum = 0;

@@ -13,7 +13,7 @@ namespace srp::task {
 
 class RelaxedHeuristic {
  public:
-  enum class Kind { Add, FF };
+  enum class Kind { Add, FF, Max };  // Max: h_max, admissible (cost-optimal A*)
   static constexpr int kDeadEnd = 1 << 30;
 
   RelaxedHeuristic(const GroundTask& task, Kind kind);

@@ -46,9 +46,9 @@ class Reader {
       if (it.atom == "-") {
         if (i + 1 >= e.items.size()) error(it, "expected a type name after '-'");
         const SExpr& t = e.items[i + 1];
-        if (t.is_list) error(t, "expected a type name after '-' ((either ...) is not supported)");
         if (pending == 0) error(it, "'-' with no names before it");
-        for (size_t k = out.size() - pending; k < out.size(); ++k) out[k].type = t.atom;
+        const std::string type = t.is_list ? either(t) : t.atom;
+        for (size_t k = out.size() - pending; k < out.size(); ++k) out[k].type = type;
         pending = 0;
         ++i;
         continue;
@@ -60,6 +60,14 @@ class Reader {
     }
     return out;
   }
+  // (either a b) -> "(either a b)"
+  std::string either(const SExpr& t) const {
+    if (t.items.size() < 2 || t.items[0].is_list || t.items[0].atom != "either")
+      error(t, "expected a type name or (either TYPE ...) after '-'");
+    std::string s = "(either";
+    for (size_t k = 1; k < t.items.size(); ++k) s += " " + name(t.items[k], "a type name");
+    return s + ")";
+  }
   Atom atom(const SExpr& e) const {
     list(e, "an atom");
     if (e.items.empty()) error(e, "empty atom ()");
@@ -67,7 +75,7 @@ class Reader {
     a.predicate = name(e.items[0], "a predicate name");
     if (a.predicate == "and" || a.predicate == "not" || a.predicate == "or" || a.predicate == "=" ||
         a.predicate == "forall" || a.predicate == "exists" || a.predicate == "when" || a.predicate == "imply")
-      error(e, "'" + a.predicate + "' is not allowed here (STRIPS subset: positive atoms only)");
+      error(e, "'" + a.predicate + "' is not allowed here (positive atoms only)");
     for (size_t i = 1; i < e.items.size(); ++i) a.args.push_back(name(e.items[i], "an argument"));
     return a;
   }
@@ -80,7 +88,7 @@ class Reader {
       for (size_t i = 1; i < e.items.size(); ++i) {
         const SExpr& c = e.items[i];
         if (c.is_list && !c.items.empty() && !c.items[0].is_list && c.items[0].atom == "not")
-          error(c, "negative condition (not ...) is not supported (STRIPS subset)");
+          error(c, "negative goals (not ...) are not supported");
         out.push_back(atom(c));
         if (nodes) nodes->push_back(&c);
       }
@@ -135,6 +143,55 @@ void check_schema_atom(const Reader& r, const Domain& d, const SExpr& node, cons
   }
 }
 
+bool is_keyword_list(const SExpr& e, const char* keyword) {
+  return e.is_list && !e.items.empty() && !e.items[0].is_list && e.items[0].atom == keyword;
+}
+
+// An action's precondition: a conjunction of atoms, (not atom), (= a b) and (not (= a b)).
+void parse_precondition(const Reader& r, const SExpr& v, ActionSchema& a, std::vector<std::pair<const SExpr*, Atom>>& to_check) {
+  r.list(v, "a condition");
+  std::vector<const SExpr*> items;
+  if (is_keyword_list(v, "and")) {
+    for (size_t i = 1; i < v.items.size(); ++i) items.push_back(&v.items[i]);
+  } else if (!v.items.empty()) {
+    items.push_back(&v);
+  }
+  for (const SExpr* c : items) {
+    bool negated = false;
+    const SExpr* at = c;
+    if (is_keyword_list(*c, "not")) {
+      if (c->items.size() != 2) r.error(*c, "expected (not ATOM)");
+      negated = true;
+      at = &c->items[1];
+    }
+    if (is_keyword_list(*at, "=")) {
+      if (at->items.size() != 3) r.error(*at, "expected (= A B)");
+      auto& list = negated ? a.not_equal : a.equal;
+      list.emplace_back(r.name(at->items[1], "a parameter or constant"), r.name(at->items[2], "a parameter or constant"));
+      continue;
+    }
+    if (at->is_list && !at->items.empty() && !at->items[0].is_list &&
+        (at->items[0].atom == "or" || at->items[0].atom == "imply" || at->items[0].atom == "forall" ||
+         at->items[0].atom == "exists" || at->items[0].atom == "not" || at->items[0].atom == "and"))
+      r.error(*at, "'" + at->items[0].atom + "' is not supported in preconditions (a conjunction of literals)");
+    Atom atom = r.atom(*at);
+    (negated ? a.neg_preconditions : a.preconditions).push_back(atom);
+    to_check.emplace_back(at, atom);
+  }
+}
+
+// (increase (total-cost) N): the action's constant cost.
+int parse_cost(const Reader& r, const Domain& d, const SExpr& e) {
+  if (!d.action_costs) r.error(e, "(increase ...) needs (:functions (total-cost) - number) and :action-costs");
+  if (e.items.size() != 3 || !is_keyword_list(e.items[1], "total-cost") || e.items[1].items.size() != 1)
+    r.error(e, "expected (increase (total-cost) N)");
+  const SExpr& n = e.items[2];
+  if (n.is_list) r.error(n, "action costs must be constant non-negative integers (no numeric fluents)");
+  if (n.atom.empty() || n.atom.size() > 9 || n.atom.find_first_not_of("0123456789") != std::string::npos)
+    r.error(n, "expected a non-negative integer cost, found '" + n.atom + "'");
+  return std::stoi(n.atom);
+}
+
 ActionSchema parse_action(const Reader& r, const Domain& d, const SExpr& e) {
   if (e.items.size() < 2) r.error(e, "expected (:action NAME ...)");
   ActionSchema a;
@@ -154,9 +211,7 @@ ActionSchema parse_action(const Reader& r, const Domain& d, const SExpr& e) {
         if (!params.emplace(p.name, p.type).second) r.error(v, "parameter " + p.name + " is declared twice");
       }
     } else if (k == ":precondition") {
-      std::vector<const SExpr*> nodes;
-      a.preconditions = r.conjunction(v, &nodes);
-      for (size_t j = 0; j < nodes.size(); ++j) to_check.emplace_back(nodes[j], a.preconditions[j]);
+      parse_precondition(r, v, a, to_check);
     } else if (k == ":effect") {
       r.list(v, "the effect");
       std::vector<const SExpr*> items;
@@ -165,9 +220,12 @@ ActionSchema parse_action(const Reader& r, const Domain& d, const SExpr& e) {
       } else if (!v.items.empty()) {
         items.push_back(&v);
       }
+      if (d.action_costs) a.cost = 0;  // an action without (increase ...) costs nothing
       for (const SExpr* it : items) {
         r.list(*it, "an effect");
-        if (!it->items.empty() && !it->items[0].is_list && it->items[0].atom == "not") {
+        if (is_keyword_list(*it, "increase")) {
+          a.cost = parse_cost(r, d, *it);
+        } else if (!it->items.empty() && !it->items[0].is_list && it->items[0].atom == "not") {
           if (it->items.size() != 2) r.error(*it, "expected (not ATOM)");
           a.del_effects.push_back(r.atom(it->items[1]));
           to_check.emplace_back(&it->items[1], a.del_effects.back());
@@ -181,6 +239,13 @@ ActionSchema parse_action(const Reader& r, const Domain& d, const SExpr& e) {
     }
   }
   for (const auto& [node, atom] : to_check) check_schema_atom(r, d, *node, atom, params);
+  for (const auto* list : {&a.equal, &a.not_equal})
+    for (const auto& [x, y] : *list)
+      for (const std::string& arg : {x, y}) {
+        bool known = arg[0] == '?' ? params.count(arg) > 0 : false;
+        for (const auto& c : d.constants) known = known || c.name == arg;
+        if (!known) r.error(e, "unknown parameter or constant '" + arg + "' in (= " + x + " " + y + ")");
+      }
   return a;
 }
 
@@ -213,8 +278,10 @@ Domain parse_domain(const std::string& text, const std::string& source) {
     if (key == ":requirements") {
       for (size_t j = 1; j < sec.items.size(); ++j) {
         const std::string& q = r.name(sec.items[j], "a requirement");
-        if (q != ":strips" && q != ":typing")
-          r.error(sec.items[j], "requirement '" + q + "' is not supported (only :strips and :typing)");
+        if (q != ":strips" && q != ":typing" && q != ":negative-preconditions" && q != ":equality" &&
+            q != ":action-costs")
+          r.error(sec.items[j], "requirement '" + q +
+                                    "' is not supported (:strips, :typing, :negative-preconditions, :equality, :action-costs)");
         d.requirements.push_back(q);
       }
     } else if (key == ":types") {
@@ -239,12 +306,22 @@ Domain parse_domain(const std::string& text, const std::string& source) {
         if (d.find_predicate(decl.name)) r.error(p, "predicate '" + decl.name + "' is declared twice");
         d.predicates.push_back(std::move(decl));
       }
+    } else if (key == ":functions") {
+      // Only the action-cost function: (total-cost) [- number].
+      for (size_t j = 1; j < sec.items.size(); ++j) {
+        const SExpr& f = sec.items[j];
+        if (is_keyword_list(f, "total-cost") && f.items.size() == 1) {
+          d.action_costs = true;
+        } else if (f.is_list || (f.atom != "-" && f.atom != "number")) {
+          r.error(f, "only (total-cost) - number is supported in :functions (no numeric fluents)");
+        }
+      }
     } else if (key == ":action") {
       ActionSchema a = parse_action(r, d, sec);
       if (d.find_action(a.name)) r.error(sec, "action '" + a.name + "' is declared twice");
       d.actions.push_back(std::move(a));
     } else {
-      r.error(sec, "unsupported domain section '" + key + "' (STRIPS+typing subset)");
+      r.error(sec, "unsupported domain section '" + key + "'");
     }
   }
   if (d.actions.empty()) r.error(root, "domain '" + d.name + "' declares no actions");
@@ -291,6 +368,11 @@ Problem parse_problem(const std::string& text, const std::string& source, const 
       }
     } else if (key == ":init") {
       for (size_t j = 1; j < sec.items.size(); ++j) {
+        const SExpr& f = sec.items[j];
+        if (is_keyword_list(f, "=") && f.items.size() == 3 && is_keyword_list(f.items[1], "total-cost")) {
+          if (f.items[2].is_list || f.items[2].atom != "0") r.error(f, "the initial total-cost must be 0");
+          continue;
+        }
         p.init.push_back(r.atom(sec.items[j]));
         check(sec.items[j], p.init.back());
       }
@@ -300,8 +382,15 @@ Problem parse_problem(const std::string& text, const std::string& source, const 
       p.goal = r.conjunction(sec.items[1], &nodes);
       for (size_t j = 0; j < nodes.size(); ++j) check(*nodes[j], p.goal[j]);
       have_goal = true;
+    } else if (key == ":metric") {
+      if (sec.items.size() != 3 || sec.items[1].is_list || sec.items[1].atom != "minimize" ||
+          !is_keyword_list(sec.items[2], "total-cost"))
+        r.error(sec, "only (:metric minimize (total-cost)) is supported");
+      p.minimize_cost = true;
+    } else if (key == ":requirements") {
+      continue;  // the domain's decide
     } else {
-      r.error(sec, "unsupported problem section '" + key + "' (STRIPS+typing subset)");
+      r.error(sec, "unsupported problem section '" + key + "'");
     }
   }
   if (!have_goal) r.error(root, "problem '" + p.name + "' has no (:goal ...)");

@@ -1,8 +1,10 @@
-// Reads PDDL domains and problems in the STRIPS + typing subset: :requirements (:strips, :typing),
-// :types, :constants, :predicates, :action with :parameters, a conjunction of positive atoms as
-// :precondition, atoms and (not atom) as :effect; problems with :objects, :init, a conjunctive
-// :goal. Anything else (either-types, ADL, numeric fluents) is an SRP_E_FORMAT error with the
-// line and column: "domain.pddl:12:5: unknown predicate 'onn' (declared: on, in, ...)".
+// Reads PDDL domains and problems: :requirements :strips :typing :negative-preconditions :equality
+// :action-costs; :types (either-types in parameters), :constants, :predicates, :functions
+// (total-cost) only; :action with :parameters, a precondition of atoms, (not atom), (= a b) and
+// (not (= a b)), effects of atoms, (not atom) and (increase (total-cost) N) with a constant N;
+// problems with :objects, :init (and (= (total-cost) 0)), a conjunctive positive :goal and
+// (:metric minimize (total-cost)). Anything else (ADL, numeric fluents) is an SRP_E_FORMAT error
+// with the line and column: "domain.pddl:12:5: unknown predicate 'onn' (declared: on, in, ...)".
 #pragma once
 
 #include "task/strips.hpp"

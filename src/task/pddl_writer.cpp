@@ -31,6 +31,20 @@ std::string conj(const std::vector<Atom>& atoms, const std::string& indent) {
   return s + ")";
 }
 
+// The precondition: positive atoms, (not atom), (= a b), (not (= a b)).
+std::string precondition(const ActionSchema& a) {
+  std::vector<std::string> parts;
+  for (const auto& x : a.preconditions) parts.push_back(to_string(x));
+  for (const auto& x : a.neg_preconditions) parts.push_back("(not " + to_string(x) + ")");
+  for (const auto& [x, y] : a.equal) parts.push_back("(= " + x + " " + y + ")");
+  for (const auto& [x, y] : a.not_equal) parts.push_back("(not (= " + x + " " + y + "))");
+  if (parts.empty()) return "()";
+  if (parts.size() == 1) return parts[0];
+  std::string s = "(and";
+  for (const auto& p : parts) s += "\n      " + p;
+  return s + ")";
+}
+
 }  // namespace
 
 std::string write_domain(const Domain& d) {
@@ -49,12 +63,14 @@ std::string write_domain(const Domain& d) {
     s += ")";
   }
   s += ")\n";
+  if (d.action_costs) s += "  (:functions (total-cost) - number)\n";
   for (const auto& a : d.actions) {
     s += "  (:action " + a.name + "\n    :parameters (" + typed(a.params, false) + ")\n";
-    s += "    :precondition " + conj(a.preconditions, "    ") + "\n";
+    s += "    :precondition " + precondition(a) + "\n";
     s += "    :effect (and";
     for (const auto& e : a.add_effects) s += "\n      " + to_string(e);
     for (const auto& e : a.del_effects) s += "\n      (not " + to_string(e) + ")";
+    if (d.action_costs && a.cost) s += "\n      (increase (total-cost) " + std::to_string(a.cost) + ")";
     s += "))\n";
   }
   return s + ")\n";
@@ -65,9 +81,12 @@ std::string write_problem(const Problem& p) {
   s += "  (:domain " + p.domain_name + ")\n";
   s += "  (:objects " + typed(p.objects, false) + ")\n";
   s += "  (:init";
+  if (p.minimize_cost) s += "\n    (= (total-cost) 0)";
   for (const auto& a : p.init) s += "\n    " + to_string(a);
   s += ")\n";
-  s += "  (:goal " + conj(p.goal, "  ") + "))\n";
+  s += "  (:goal " + conj(p.goal, "  ") + ")";
+  if (p.minimize_cost) s += "\n  (:metric minimize (total-cost))";
+  s += ")\n";
   return s;
 }
 

@@ -137,8 +137,12 @@ void best_first(const GroundTask& task, const Limits& limits, SearchResult& r) {
   const std::vector<char> no_root = forbidden_at_root(task, limits.options);
   std::vector<uint64_t> next(words, 0);
   const std::vector<uint64_t> init = initial_state(task, words);
-  RelaxedHeuristic h(task, RelaxedHeuristic::Kind::FF);
   const bool astar = limits.options.planner == Planner::AStar;
+  // With action costs A* is cost-optimal: h_max never overestimates. Unit costs keep h_FF (short,
+  // not always shortest plans, far fewer states).
+  bool unit = true;
+  for (const auto& a : task.actions) unit = unit && a.cost == 1;
+  RelaxedHeuristic h(task, astar && !unit ? RelaxedHeuristic::Kind::Max : RelaxedHeuristic::Kind::FF);
   struct Entry {
     long f;
     int h;

@@ -1,6 +1,6 @@
 // Forward state-space search over a ground task: breadth-first (the paper's planner; optimal in
-// plan length), A* with h_FF (f = g + h with action costs; h_FF is not admissible, so plans are
-// short but not guaranteed cheapest), greedy best-first with h_FF, and a LAMA-style lazy greedy
+// plan length), A* (f = g + h: with unit costs h_FF, not admissible, so plans are short but not
+// guaranteed shortest; with :action-costs h_max, admissible, so plans are cheapest), greedy best-first with h_FF, and a LAMA-style lazy greedy
 // search with preferred operators (search_lazy.cpp) for large problems. Node, memory and time
 // limits; the time limit may have started counting before the search (SearchOptions::started).
 #pragma once

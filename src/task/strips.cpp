@@ -19,7 +19,32 @@ const ActionSchema* Domain::find_action(const std::string& n) const {
   return nullptr;
 }
 
+namespace {
+
+// "(either a b)" -> {a, b}; a plain type -> {type}.
+std::vector<std::string> members(const std::string& type) {
+  if (type.rfind("(either ", 0) != 0) return {type};
+  std::vector<std::string> out;
+  std::string cur;
+  for (size_t i = 8; i < type.size(); ++i) {
+    if (type[i] == ' ' || type[i] == ')') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += type[i];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 bool Domain::has_type(const std::string& type) const {
+  if (type.rfind("(either ", 0) == 0) {
+    for (const auto& m : members(type))
+      if (!has_type(m)) return false;
+    return true;
+  }
   if (type == "object") return true;
   for (const auto& t : types)
     if (t.name == type) return true;
@@ -28,6 +53,16 @@ bool Domain::has_type(const std::string& type) const {
 
 bool Domain::is_subtype(const std::string& type, const std::string& ancestor) const {
   if (ancestor == "object" || type == ancestor) return true;
+  if (type.rfind("(either ", 0) == 0) {
+    for (const auto& m : members(type))
+      if (!is_subtype(m, ancestor)) return false;
+    return true;
+  }
+  if (ancestor.rfind("(either ", 0) == 0) {
+    for (const auto& m : members(ancestor))
+      if (is_subtype(type, m)) return true;
+    return false;
+  }
   std::string t = type;
   // Walk up the parent chain; the bound guards against a cyclic hierarchy in a user file.
   for (size_t guard = 0; guard <= types.size(); ++guard) {

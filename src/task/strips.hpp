@@ -1,6 +1,7 @@
-// The lifted STRIPS+typing model that PDDL files describe: a domain (types, predicates, action
-// schemas) and a problem (typed objects, an initial state, a conjunctive goal). Positive
-// preconditions and goals only, add/delete effects; no ADL. Grounding and search live elsewhere.
+// The lifted STRIPS model that PDDL files describe: a domain (types, predicates, action schemas)
+// and a problem (typed objects, an initial state, a conjunctive goal), with typing (either-types
+// too), negative preconditions, equality and constant action costs; positive goals, add/delete
+// effects, no other ADL. Grounding and search live elsewhere.
 #pragma once
 
 #include <string>
@@ -22,7 +23,7 @@ struct Atom {
 
 struct TypedName {
   std::string name;
-  std::string type = "object";
+  std::string type = "object";  // a type name, or "(either a b)"
   bool operator==(const TypedName& o) const { return name == o.name && type == o.type; }
 };
 
@@ -35,8 +36,11 @@ struct ActionSchema {
   std::string name;
   std::vector<TypedName> params;
   std::vector<Atom> preconditions;  // conjunction of positive atoms
+  std::vector<Atom> neg_preconditions;  // (not atom): must be false
+  std::vector<std::pair<std::string, std::string>> equal, not_equal;  // (= a b), (not (= a b))
   std::vector<Atom> add_effects;
   std::vector<Atom> del_effects;
+  int cost = 1;  // (increase (total-cost) N); 1 without :action-costs
 };
 
 struct Domain {
@@ -46,10 +50,12 @@ struct Domain {
   std::vector<TypedName> constants;
   std::vector<PredicateDecl> predicates;
   std::vector<ActionSchema> actions;
+  bool action_costs = false;  // declares (total-cost): plans are judged by their summed cost
 
   const PredicateDecl* find_predicate(const std::string& n) const;
   const ActionSchema* find_action(const std::string& n) const;
-  // True if `type` is `ancestor` or a subtype of it ("object" is everything's ancestor).
+  // True if `type` is `ancestor` or a subtype of it ("object" is everything's ancestor); an
+  // either-type `ancestor` accepts a subtype of any member, an either-type `type` needs all members.
   bool is_subtype(const std::string& type, const std::string& ancestor) const;
   bool has_type(const std::string& type) const;
 };
@@ -60,6 +66,7 @@ struct Problem {
   std::vector<TypedName> objects;
   std::vector<Atom> init;
   std::vector<Atom> goal;  // conjunction
+  bool minimize_cost = false;  // (:metric minimize (total-cost))
 
   bool operator==(const Problem& o) const {
     return name == o.name && domain_name == o.domain_name && objects == o.objects && init == o.init &&
