@@ -4,9 +4,12 @@
 #include "plan_fixtures.hpp"
 #include "plan_validator.hpp"
 #include "tray_problems.hpp"
+#include "scene/declared_goal.hpp"
 #include "scene/rearrange.hpp"
 
 #include <gtest/gtest.h>
+
+#include <chrono>
 
 #include <map>
 #include <random>
@@ -173,5 +176,94 @@ TEST(Planner, RandomRearrangementsReplay) {
       check_plan(c, b, o.problem.extra_goals);
       EXPECT_LE(b.steps.size(), a.steps.size());
     }
+  }
+}
+
+// Generated tray problems (containers, supports placed before what rests on them, near regions):
+// the lazy planner's plans replay at 10 and 20 objects, and at 10 objects are no longer than 1.2x
+// BFS's optimal ones.
+TEST(Planner, LazyTrayProblemsReplay) {
+  for (int n : {10, 20})
+    for (unsigned seed = 1; seed <= 2; ++seed) {
+      const test::TrayProblem p = test::make_tray_problem(n, seed);
+      RearrangeOptions o = opts(task::Planner::Lazy);
+      o.problem.extra_goals = p.goals;
+      const RearrangePlan lazy = plan_rearrangement(p.catalog, p.init, nullptr, nullptr, o);
+      check_plan(p.catalog, lazy, p.goals);
+      EXPECT_EQ(lazy.search.cost, long(lazy.steps.size()));
+      if (n == 10) {
+        o.search.planner = task::Planner::BFS;
+        const RearrangePlan bfs = plan_rearrangement(p.catalog, p.init, nullptr, nullptr, o);
+        check_plan(p.catalog, bfs, p.goals);
+        EXPECT_LE(double(lazy.steps.size()), 1.2 * double(bfs.steps.size())) << "seed " << seed;
+      }
+    }
+}
+
+// The limits end the call cleanly and say which one was hit.
+TEST(Planner, LimitsNameTheLimit) {
+  const test::TrayProblem p = test::make_tray_problem(12, 3);
+  auto message = [&](RearrangeOptions o, srp_status want) {
+    o.problem.extra_goals = p.goals;
+    try {
+      plan_rearrangement(p.catalog, p.init, nullptr, nullptr, o);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), want) << e.what();
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << "expected an error";
+    return std::string();
+  };
+  RearrangeOptions memory = opts(task::Planner::BFS);
+  memory.search.max_nodes = 0;
+  memory.search.max_memory_bytes = size_t(1) << 20;
+  EXPECT_NE(message(memory, SRP_E_NO_SOLUTION).find("max_memory_bytes"), std::string::npos);
+  RearrangeOptions time = opts(task::Planner::BFS);
+  time.search.max_nodes = 0;
+  time.search.time_limit_s = 0.05;
+  EXPECT_NE(message(time, SRP_E_TIMEOUT).find("time_limit_s"), std::string::npos);
+  // The clock started before the call (the caller's entry): it has already run out.
+  RearrangeOptions late = opts(task::Planner::Lazy);
+  late.search.time_limit_s = 1;
+  late.search.started = task::Deadline::Clock::now() - std::chrono::seconds(2);
+  EXPECT_NE(message(late, SRP_E_TIMEOUT).find("time_limit_s"), std::string::npos);
+}
+
+// Declared goals in JSON and PDDL, by name or id; contradictions name both relations.
+TEST(Planner, DeclaredGoals) {
+  const Catalog c = test::make_test_catalog();
+  TableScene init(c);
+  init.add(1, 0, 0, 0).add(2, 0.5, 0, 0).add(3, 1.0, 0, 0).add(4, 1.5, 0, 0).add(6, 2.0, 0, 0);
+  const auto json = parse_goal_json(R"([{"in": ["plate", "tray"]}, {"on": ["bowl", 2]}, {"near": ["Mug", "bowl"]},
+                                       {"on_table": "can"}])", c, "g.json");
+  ASSERT_EQ(json.size(), 4u);
+  EXPECT_EQ(json[2].kind, GoalRelation::Kind::Near);
+  EXPECT_EQ(json[2].child_id, 4);
+  EXPECT_EQ(json[2].parent_id, 3);
+  const auto pddl = parse_goal_pddl("(:goal (and (in plate tray) (on bowl plate) (near mug bowl) (ontable can)))", c, "g");
+  ASSERT_EQ(pddl.size(), json.size());
+  for (size_t i = 0; i < json.size(); ++i) EXPECT_EQ(pddl[i].parent_id, json[i].parent_id);
+  RearrangeOptions o = opts(task::Planner::BFS);
+  o.problem.extra_goals = json;
+  const RearrangePlan plan = plan_rearrangement(c, init.scene, nullptr, nullptr, o);
+  check_plan(c, plan, json);
+  EXPECT_EQ(plan.steps.size(), 6u);
+  o.problem.extra_goals = {};
+  EXPECT_TRUE(plan_rearrangement(c, init.scene, nullptr, nullptr, o).steps.empty());
+  o.problem.extra_goals = parse_goal_json(R"({"goal": [{"in": ["mug", "tray"]}, {"on": ["mug", "plate"]}]})", c, "g");
+  try {
+    plan_rearrangement(c, init.scene, nullptr, nullptr, o);
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), SRP_E_NO_SOLUTION);
+    EXPECT_NE(std::string(e.what()).find("in(mug (id 4), tray (id 1)) and on(mug (id 4), plate (id 2))"), std::string::npos)
+        << e.what();
+  }
+  try {
+    parse_goal_json(R"([{"on": ["mug", "spoon"]}])", c, "g.json");
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), SRP_E_NOT_FOUND);
+    EXPECT_NE(std::string(e.what()).find("g.json[0].on[1]: no catalog object is named 'spoon'"), std::string::npos) << e.what();
   }
 }
