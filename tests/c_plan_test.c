@@ -409,6 +409,65 @@ done:
   srp_scene_destroy(init);
 }
 
+/* Declared goals (JSON and relations) and the PDDL problem of a plan solved again through
+ * srp_problem_parse / srp_plan_pddl. */
+static void test_declared_goals(const srp_catalog *catalog) {
+  srp_scene *init = initial_scene();
+  srp_goal *parsed = NULL, *created = NULL;
+  srp_task_plan *lazy = NULL, *bfs = NULL, *pddl = NULL;
+  srp_problem *problem = NULL;
+  srp_domain *domain = NULL;
+  srp_plan_options options;
+  srp_plan_stats stats;
+  srp_goal_relation r;
+  world w;
+  int32_t n = 0, n_bfs = -1, n_pddl = -2;
+  size_t needed = 0;
+  char *text = NULL;
+  const srp_goal_relation relations[4] = {
+      {SRP_GOAL_IN, PLATE, TRAY}, {SRP_GOAL_ON, BOWL, PLATE}, {SRP_GOAL_IN, MUG, TRAY}, {SRP_GOAL_NEAR, MUG, BOWL}};
+  CHECK(init != NULL);
+  if (!init) return;
+  CHECK(srp_goal_parse(catalog,
+                       "[{\"in\": [\"plate\", \"tray\"]}, {\"on\": [\"bowl\", \"plate\"]}, {\"in\": [\"mug\", 1]},"
+                       " {\"near\": [\"mug\", \"bowl\"]}]",
+                       &parsed) == SRP_OK);
+  CHECK(srp_goal_relation_count(parsed, &n) == SRP_OK && n == 4);
+  CHECK(srp_goal_relation_at(parsed, 3, &r) == SRP_OK && r.kind == SRP_GOAL_NEAR && r.child_id == MUG &&
+        r.parent_id == BOWL);
+  srp_plan_options_init(&options);
+  CHECK(options.max_state_bytes == (int64_t)1 << 30);
+  options.planner = SRP_PLANNER_LAZY;
+  CHECK(srp_plan_goal(catalog, init, parsed, NULL, &options, &lazy) == SRP_OK);
+  CHECK(replay(lazy, &w, 0) && tray_goal_holds(&w) && w.near[MUG] == BOWL);
+  CHECK(srp_goal_create(relations, 4, &created) == SRP_OK);
+  options.planner = SRP_PLANNER_BFS;
+  CHECK(srp_plan_goal(catalog, init, created, NULL, &options, &bfs) == SRP_OK);
+  CHECK(replay(bfs, &w, 0) && tray_goal_holds(&w) && w.near[MUG] == BOWL);
+  CHECK(srp_task_plan_action_count(bfs, &n_bfs) == SRP_OK && srp_task_plan_action_count(lazy, &n) == SRP_OK &&
+        n_bfs <= n && n_bfs >= 6);
+  stats.struct_size = sizeof stats;
+  CHECK(srp_task_plan_stats(bfs, &stats) == SRP_OK && stats.plan_cost == n_bfs && stats.state_bytes > 0);
+
+  /* The problem PDDL of that plan, solved as a PDDL problem: the same length. */
+  CHECK(srp_task_plan_problem_pddl(bfs, NULL, 0, &needed) == SRP_E_BUFFER_TOO_SMALL);
+  text = (char *)malloc(needed);
+  CHECK(text && srp_task_plan_problem_pddl(bfs, text, needed, NULL) == SRP_OK);
+  CHECK(srp_domain_default(&domain) == SRP_OK);
+  CHECK(text && srp_problem_parse(domain, text, &problem) == SRP_OK);
+  CHECK(srp_plan_pddl(domain, problem, &options, &pddl) == SRP_OK);
+  CHECK(srp_task_plan_action_count(pddl, &n_pddl) == SRP_OK && n_pddl == n_bfs);
+  free(text);
+  srp_problem_destroy(problem);
+  srp_domain_destroy(domain);
+  srp_task_plan_destroy(pddl);
+  srp_task_plan_destroy(bfs);
+  srp_task_plan_destroy(lazy);
+  srp_goal_destroy(created);
+  srp_goal_destroy(parsed);
+  srp_scene_destroy(init);
+}
+
 static void test_bad_input(const srp_catalog *catalog, const char *dir) {
   srp_scene *goal = goal_scene(), *init = initial_scene(), *scene = NULL;
   srp_scene_graph *g = (srp_scene_graph *)1;
@@ -566,6 +625,7 @@ int main(int argc, char **argv) {
   if (catalog) {
     test_graphs(catalog);
     test_plans(catalog, dir);
+    test_declared_goals(catalog);
     test_bad_input(catalog, dir);
   }
   srp_catalog_destroy(catalog);
