@@ -10,7 +10,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "task/default_domain.hpp"
+#include "task/pddl_writer.hpp"
+
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <random>
 
@@ -64,7 +68,7 @@ nlohmann::json run_tray(const test::TrayProblem& p, task::Planner planner, doubl
   o.problem.extra_goals = p.goals;
   o.search.planner = planner;
   o.search.max_nodes = 0;
-  o.search.max_memory_bytes = size_t(1) << 30;
+  o.search.max_state_bytes = size_t(1) << 30;
   o.search.time_limit_s = time_limit_s;
   const auto t0 = std::chrono::steady_clock::now();
   nlohmann::json r;
@@ -140,9 +144,9 @@ nlohmann::json limits_section() {
   o.search.planner = task::Planner::BFS;
   o.search.max_nodes = 0;
   o.search.time_limit_s = 60;
-  o.search.max_memory_bytes = size_t(64) << 20;
+  o.search.max_state_bytes = size_t(64) << 20;
   const auto t0 = std::chrono::steady_clock::now();
-  nlohmann::json r{{"objects", 14}, {"planner", "bfs"}, {"max_memory_bytes", o.search.max_memory_bytes}};
+  nlohmann::json r{{"objects", 14}, {"planner", "bfs"}, {"max_state_bytes", o.search.max_state_bytes}};
   try {
     const RearrangePlan plan = plan_rearrangement(mid.catalog, mid.init, nullptr, nullptr, o);
     r["status"] = "solved";
@@ -156,6 +160,23 @@ nlohmann::json limits_section() {
   return out;
 }
 
+// --write-pddl DIR: the generated tray problems as PDDL (domain.pddl, tray-N-SEED.pddl) for
+// external planners (pyperplan, Fast Downward), then exit.
+void write_tray_pddl(const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  task::write_text_file(dir + "/domain.pddl", task::default_domain_pddl());
+  for (int n : {10, 20, 30, 40})
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      const test::TrayProblem p = test::make_tray_problem(n, seed);
+      ProblemOptions po;
+      po.extra_goals = p.goals;
+      const SceneGraph g = build_scene_graph(p.catalog, p.init);
+      const RearrangeProblem rp = make_rearrange_problem(p.catalog, g, nullptr, po);
+      task::write_text_file(dir + "/tray-" + std::to_string(n) + "-" + std::to_string(seed) + ".pddl",
+                            task::write_problem(rp.problem));
+    }
+}
+
 // Arguments: the planners for the tray section (astar, gbfs, lazy; default all three), "--tray"
 // for the tray section alone.
 int main(int argc, char** argv) {
@@ -164,6 +185,10 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--tray") tray_only = true;
+    if (a == "--write-pddl" && i + 1 < argc) {
+      write_tray_pddl(argv[i + 1]);
+      return 0;
+    }
     for (auto p : {task::Planner::AStar, task::Planner::GBFS, task::Planner::Lazy})
       if (a == task::to_string(p)) tray_planners.push_back(p);
   }

@@ -67,7 +67,7 @@ scene::RearrangeOptions plan_options_from_c(const srp_plan_options* in, std::vec
   goal_near_pairs = id_pairs_from_c(o.goal_near_pairs, o.num_goal_near_pairs, "options->goal_near_pairs");
   if (o.max_state_bytes < 0)
     fail(SRP_E_INVALID_ARG, "options->max_state_bytes is " + std::to_string(o.max_state_bytes) + " (expected >= 0)");
-  out.search.max_memory_bytes = size_t(o.max_state_bytes);
+  out.search.max_state_bytes = size_t(o.max_state_bytes);
   return out;
 }
 
@@ -235,7 +235,7 @@ SRP_API void srp_plan_options_init(srp_plan_options* options) {
   options->goal_near_pairs = nullptr;
   options->num_goal_near_pairs = 0;
   srp::capi::motion_options_init(*options);
-  options->max_state_bytes = int64_t(search.max_memory_bytes);
+  options->max_state_bytes = int64_t(search.max_state_bytes);
 }
 
 SRP_API srp_status srp_plan(const srp_catalog* catalog, const srp_scene* initial, const srp_scene* goal,

@@ -216,8 +216,8 @@ TEST(Planner, LimitsNameTheLimit) {
   };
   RearrangeOptions memory = opts(task::Planner::BFS);
   memory.search.max_nodes = 0;
-  memory.search.max_memory_bytes = size_t(1) << 20;
-  EXPECT_NE(message(memory, SRP_E_NO_SOLUTION).find("max_memory_bytes"), std::string::npos);
+  memory.search.max_state_bytes = size_t(1) << 20;
+  EXPECT_NE(message(memory, SRP_E_NO_SOLUTION).find("max_state_bytes"), std::string::npos);
   RearrangeOptions time = opts(task::Planner::BFS);
   time.search.max_nodes = 0;
   time.search.time_limit_s = 0.05;

@@ -51,9 +51,9 @@ task::SearchOptions search_options(const Args& args) {
   const int max_nodes = args.get_int("max-nodes", int(o.max_nodes));
   if (max_nodes < 0) usage_fail("--max-nodes must be >= 0");
   o.max_nodes = size_t(max_nodes);
-  const double max_memory = args.get_double("max-memory", double(o.max_memory_bytes));
-  if (!(max_memory >= 0)) usage_fail("--max-memory must be >= 0 bytes");
-  o.max_memory_bytes = size_t(max_memory);
+  const double max_memory = args.get_double("max-state-bytes", double(o.max_state_bytes));
+  if (!(max_memory >= 0)) usage_fail("--max-state-bytes must be >= 0 bytes");
+  o.max_state_bytes = size_t(max_memory);
   o.time_limit_s = args.get_double("time-limit", o.time_limit_s);
   return o;
 }

@@ -174,7 +174,7 @@ CommandDoc plan_doc() {
                   {"planner", "bfs|astar|gbfs|lazy", "astar", "search (lazy: greedy with preferred operators, for 20+ objects)"},
                   {"domain", "D.pddl", "the built-in domain", "PDDL domain file"},
                   {"max-nodes", "N", num(double(search.max_nodes)), "distinct states stored at most (0: no limit)"},
-                  {"max-memory", "BYTES", num(double(search.max_memory_bytes)), "bytes of search states at most (0: no limit)"},
+                  {"max-state-bytes", "BYTES", num(double(search.max_state_bytes)), "bytes of search states at most (0: no limit)"},
                   {"time-limit", "S", num(search.time_limit_s) + " s", "time limit of the whole call in seconds (<= 0: none)"},
                   {"near", "PARENT_ID:CHILD_ID,...", "none", "declared goal near pairs (object ids)"}},
                  near_docs()),

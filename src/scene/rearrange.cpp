@@ -35,7 +35,7 @@ void solve_problem(const task::Domain& domain, RearrangePlan& plan, const task::
       fail(SRP_E_TIMEOUT, "no plan found within time_limit_s = " + std::to_string(options.time_limit_s) + " (" +
                               stats + ")");
     case task::SearchStatus::MemoryLimit:
-      fail(SRP_E_NO_SOLUTION, "no plan found within max_memory_bytes = " + std::to_string(options.max_memory_bytes) +
+      fail(SRP_E_NO_SOLUTION, "no plan found within max_state_bytes = " + std::to_string(options.max_state_bytes) +
                                   " bytes of states (" + stats + "); try the lazy planner or a larger limit");
   }
   std::vector<task::Atom> goal = plan.problem.problem.goal;

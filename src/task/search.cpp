@@ -38,7 +38,7 @@ namespace detail {
 
 bool Limits::out_of_time(size_t counter) const { return (counter & 15) == 0 && deadline.passed(); }
 
-bool Limits::out_of_memory(size_t bytes) const { return options.max_memory_bytes && bytes > options.max_memory_bytes; }
+bool Limits::out_of_memory(size_t bytes) const { return options.max_state_bytes && bytes > options.max_state_bytes; }
 
 bool Limits::out_of_nodes(size_t stored) const { return options.max_nodes && stored >= options.max_nodes; }
 
@@ -89,12 +89,13 @@ std::vector<char> forbidden_at_root(const GroundTask& task, const SearchOptions&
 }
 
 void breadth_first(const GroundTask& task, const Limits& limits, SearchResult& r) {
-  const size_t words = std::max<size_t>(1, (task.facts.size() + 63) / 64);
-  StateStore store(words);
-  const Successors succ(task);
+  Space space(task);
+  const size_t words = space.words;
+  StateStore& store = space.store;
+  const Successors& succ = space.succ;
+  std::vector<uint64_t>& next = space.next;
+  const std::vector<uint64_t>& init = space.init;
   const std::vector<char> no_root = forbidden_at_root(task, limits.options);
-  std::vector<uint64_t> next(words, 0);
-  const std::vector<uint64_t> init = initial_state(task, words);
   std::deque<int> open;
   auto finish = [&](SearchStatus st, int goal_id) {
     r.status = st;
@@ -131,12 +132,13 @@ void breadth_first(const GroundTask& task, const Limits& limits, SearchResult& r
 
 // A* (f = g + h) or GBFS (f = h); ties broken by smaller h, then older node (FIFO).
 void best_first(const GroundTask& task, const Limits& limits, SearchResult& r) {
-  const size_t words = std::max<size_t>(1, (task.facts.size() + 63) / 64);
-  StateStore store(words);
-  const Successors succ(task);
+  Space space(task);
+  const size_t words = space.words;
+  StateStore& store = space.store;
+  const Successors& succ = space.succ;
+  std::vector<uint64_t>& next = space.next;
+  const std::vector<uint64_t>& init = space.init;
   const std::vector<char> no_root = forbidden_at_root(task, limits.options);
-  std::vector<uint64_t> next(words, 0);
-  const std::vector<uint64_t> init = initial_state(task, words);
   const bool astar = limits.options.planner == Planner::AStar;
   // With action costs A* is cost-optimal: h_max never overestimates. Unit costs keep h_FF (short,
   // not always shortest plans, far fewer states).

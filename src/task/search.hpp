@@ -23,7 +23,7 @@ struct SearchOptions {
   double time_limit_s = 30;   // <= 0: no limit
   // Bytes of the state store and the open lists; the search stops cleanly (MemoryLimit) before
   // it holds more. 0 = no limit.
-  size_t max_memory_bytes = size_t(1) << 30;
+  size_t max_state_bytes = size_t(1) << 30;
   // When time_limit_s began counting (the caller's entry, so that grounding and the scene graphs
   // count too); unset: at the start of search().
   std::optional<std::chrono::steady_clock::time_point> started;

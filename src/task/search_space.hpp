@@ -159,7 +159,19 @@ inline std::vector<uint64_t> initial_state(const GroundTask& task, size_t words)
   return s;
 }
 
-// The limits of one search: options.max_nodes, max_memory_bytes and the deadline.
+// One search's state space: the store, the successor generator, the initial state and a scratch
+// state for successors.
+struct Space {
+  explicit Space(const GroundTask& task)
+      : words(std::max<size_t>(1, (task.facts.size() + 63) / 64)), store(words), succ(task),
+        init(initial_state(task, words)), next(words, 0) {}
+  size_t words;
+  StateStore store;
+  Successors succ;
+  std::vector<uint64_t> init, next;
+};
+
+// The limits of one search: options.max_nodes, max_state_bytes and the deadline.
 struct Limits {
   const SearchOptions& options;
   Deadline deadline;

@@ -5,7 +5,7 @@ use std::ptr;
 
 use crate::catalog::Catalog;
 use crate::error::{check, Error, Result};
-use crate::plan::{with_raw_options, Domain, PlanOptions, TaskPlan};
+use crate::plan::{planned, Domain, PlanOptions, TaskPlan};
 use crate::scene::Scene;
 use crate::sys;
 use crate::util::{count, handle, index, path};
@@ -90,17 +90,12 @@ pub fn plan_goal(
     options: Option<&PlanOptions<'_>>,
 ) -> Result<TaskPlan> {
     let d = domain.map_or(ptr::null(), |d| d.as_ptr() as *const _);
-    let mut out = ptr::null_mut();
     // SAFETY: the option pointers point into locals alive for the call.
-    check(with_raw_options(options, |o| unsafe {
-        sys::srp_plan_goal(catalog.as_ptr(), initial.as_ptr(), goal.as_ptr(), d, o, &mut out)
-    }))?;
-    TaskPlan::from_out(out)
+    planned(options, |o, out| unsafe { sys::srp_plan_goal(catalog.as_ptr(), initial.as_ptr(), goal.as_ptr(), d, o, out) })
 }
 
 /// srp_plan_pddl: a PDDL problem in the domain it was read against.
 pub fn plan_pddl(domain: &Domain, problem: &Problem, options: Option<&PlanOptions<'_>>) -> Result<TaskPlan> {
-    let mut out = ptr::null_mut();
-    check(with_raw_options(options, |o| unsafe { sys::srp_plan_pddl(domain.as_ptr(), problem.as_ptr(), o, &mut out) }))?;
-    TaskPlan::from_out(out)
+    // SAFETY: the option pointers point into locals alive for the call.
+    planned(options, |o, out| unsafe { sys::srp_plan_pddl(domain.as_ptr(), problem.as_ptr(), o, out) })
 }

@@ -102,7 +102,7 @@ unsafe impl Sync for TaskPlan {}
 
 /// Calls `f` with the raw srp_plan_options of `options` (NULL for None), its pointer fields set to
 /// locals that live for the call.
-pub(crate) fn with_raw_options<T>(
+fn with_raw_options<T>(
     options: Option<&PlanOptions<'_>>,
     f: impl FnOnce(*const sys::srp_plan_options) -> T,
 ) -> T {
@@ -120,6 +120,16 @@ pub(crate) fn with_raw_options<T>(
     f(raw.as_ref().map_or(ptr::null(), |r| r as *const _))
 }
 
+/// Runs one of the planning entry points `call(options, &mut out)` and adopts the plan it made.
+pub(crate) fn planned(
+    options: Option<&PlanOptions<'_>>,
+    call: impl FnOnce(*const sys::srp_plan_options, *mut *mut sys::srp_task_plan) -> sys::srp_status,
+) -> Result<TaskPlan> {
+    let mut out = ptr::null_mut();
+    check(with_raw_options(options, |o| call(o, &mut out)))?;
+    TaskPlan::from_out(out)
+}
+
 /// srp_plan: from `initial` to the relations of `goal`; domain None = built-in.
 pub fn plan(
     catalog: &Catalog,
@@ -129,12 +139,8 @@ pub fn plan(
     options: Option<&PlanOptions<'_>>,
 ) -> Result<TaskPlan> {
     let d = domain.map_or(ptr::null(), |d| d.as_ptr() as *const _);
-    let mut out = ptr::null_mut();
     // SAFETY: the option pointers point into locals alive for the call.
-    check(with_raw_options(options, |o| unsafe {
-        sys::srp_plan(catalog.as_ptr(), initial.as_ptr(), goal.as_ptr(), d, o, &mut out)
-    }))?;
-    TaskPlan::from_out(out)
+    planned(options, |o, out| unsafe { sys::srp_plan(catalog.as_ptr(), initial.as_ptr(), goal.as_ptr(), d, o, out) })
 }
 
 /// A segment's trajectory (srp_task_plan_segment_points): times (s), positions and velocities
