@@ -33,6 +33,18 @@ scene::RearrangeOptions sceneless_options(const srp_plan_options* options, std::
   return o;
 }
 
+// srp_problem_load / _parse: the checks, then `read` against the domain.
+template <class Read>
+void read_problem(const srp_domain* domain, const char* input, const char* input_name, srp_problem** out, Read read) {
+  require_not_null(out, "out");
+  require_not_null(domain, "domain");
+  require_not_null(input, input_name);
+  auto handle = std::make_unique<srp_problem>();
+  handle->problem = read(domain->domain);
+  handle->domain_name = domain->domain.name;
+  *out = handle.release();
+}
+
 void finish(srp_task_plan& h, const Scene& initial, const task::Domain& d, const srp_domain* domain) {
   h.domain_pddl = domain ? domain->pddl : task::default_domain_pddl();
   fill_steps(h, initial, d);
@@ -128,26 +140,16 @@ SRP_API srp_status srp_plan_goal(const srp_catalog* catalog, const srp_scene* in
 SRP_API srp_status srp_problem_load(const srp_domain* domain, const char* path, srp_problem** out) {
   if (out) *out = nullptr;
   return guarded("srp_problem_load", [&] {
-    require_not_null(out, "out");
-    require_not_null(domain, "domain");
-    require_not_null(path, "path");
-    auto handle = std::make_unique<srp_problem>();
-    handle->problem = srp::task::load_problem_file(path, domain->domain);
-    handle->domain_name = domain->domain.name;
-    *out = handle.release();
+    srp::capi::read_problem(domain, path, "path", out,
+                            [&](const srp::task::Domain& d) { return srp::task::load_problem_file(path, d); });
   });
 }
 
 SRP_API srp_status srp_problem_parse(const srp_domain* domain, const char* text, srp_problem** out) {
   if (out) *out = nullptr;
   return guarded("srp_problem_parse", [&] {
-    require_not_null(out, "out");
-    require_not_null(domain, "domain");
-    require_not_null(text, "text");
-    auto handle = std::make_unique<srp_problem>();
-    handle->problem = srp::task::parse_problem(text, "problem", domain->domain);
-    handle->domain_name = domain->domain.name;
-    *out = handle.release();
+    srp::capi::read_problem(domain, text, "text", out,
+                            [&](const srp::task::Domain& d) { return srp::task::parse_problem(text, "problem", d); });
   });
 }
 

@@ -88,23 +88,16 @@ std::vector<char> forbidden_at_root(const GroundTask& task, const SearchOptions&
   return out;
 }
 
-void breadth_first(const GroundTask& task, const Limits& limits, SearchResult& r) {
-  Space space(task);
-  const size_t words = space.words;
-  StateStore& store = space.store;
-  const Successors& succ = space.succ;
-  std::vector<uint64_t>& next = space.next;
-  const std::vector<uint64_t>& init = space.init;
-  const std::vector<char> no_root = forbidden_at_root(task, limits.options);
+void breadth_first(const GroundTask& task, const Limits& limits, Space& sp, const std::vector<char>& no_root, SearchResult& r) {
   std::deque<int> open;
   auto finish = [&](SearchStatus st, int goal_id) {
     r.status = st;
-    if (st == SearchStatus::Solved) r.plan = extract(store, goal_id);
-    r.generated = store.size();
-    r.memory_bytes = store.bytes() + open.size() * sizeof(int);
+    if (st == SearchStatus::Solved) r.plan = extract(sp.store, goal_id);
+    r.generated = sp.store.size();
+    r.memory_bytes = sp.store.bytes() + open.size() * sizeof(int);
   };
-  store.insert(init.data(), -1, -1);
-  if (holds_all(init.data(), task.goal)) return finish(SearchStatus::Solved, 0);
+  sp.store.insert(sp.init.data(), -1, -1);
+  if (holds_all(sp.init.data(), task.goal)) return finish(SearchStatus::Solved, 0);
   open.push_back(0);
   std::vector<int> applicable;
   size_t generated = 0;
@@ -113,17 +106,17 @@ void breadth_first(const GroundTask& task, const Limits& limits, SearchResult& r
     const int id = open.front();
     open.pop_front();
     ++r.expanded;
-    succ.applicable(store.state(id), applicable);
+    sp.succ.applicable(sp.store.state(id), applicable);
     for (int a : applicable) {
       if (id == 0 && no_root[size_t(a)]) continue;
       if (limits.out_of_time(++generated)) return finish(SearchStatus::TimeLimit, -1);
-      if (limits.out_of_memory(store.bytes_after_insert() + open.size() * sizeof(int) * 2))
+      if (limits.out_of_memory(sp.store.bytes_after_insert() + open.size() * sizeof(int) * 2))
         return finish(SearchStatus::MemoryLimit, -1);
-      apply(task.actions[size_t(a)], store.state(id), next.data(), words);
-      const auto [nid, fresh] = store.insert(next.data(), id, a);
+      apply(task.actions[size_t(a)], sp.store.state(id), sp.next.data(), sp.words);
+      const auto [nid, fresh] = sp.store.insert(sp.next.data(), id, a);
       if (!fresh) continue;
-      if (holds_all(store.state(nid), task.goal)) return finish(SearchStatus::Solved, nid);
-      if (limits.out_of_nodes(store.size())) return finish(SearchStatus::NodeLimit, -1);
+      if (holds_all(sp.store.state(nid), task.goal)) return finish(SearchStatus::Solved, nid);
+      if (limits.out_of_nodes(sp.store.size())) return finish(SearchStatus::NodeLimit, -1);
       open.push_back(nid);
     }
   }
@@ -131,14 +124,7 @@ void breadth_first(const GroundTask& task, const Limits& limits, SearchResult& r
 }
 
 // A* (f = g + h) or GBFS (f = h); ties broken by smaller h, then older node (FIFO).
-void best_first(const GroundTask& task, const Limits& limits, SearchResult& r) {
-  Space space(task);
-  const size_t words = space.words;
-  StateStore& store = space.store;
-  const Successors& succ = space.succ;
-  std::vector<uint64_t>& next = space.next;
-  const std::vector<uint64_t>& init = space.init;
-  const std::vector<char> no_root = forbidden_at_root(task, limits.options);
+void best_first(const GroundTask& task, const Limits& limits, Space& sp, const std::vector<char>& no_root, SearchResult& r) {
   const bool astar = limits.options.planner == Planner::AStar;
   // With action costs A* is cost-optimal: h_max never overestimates. Unit costs keep h_FF (short,
   // not always shortest plans, far fewer states).
@@ -163,16 +149,16 @@ void best_first(const GroundTask& task, const Limits& limits, SearchResult& r) {
   std::vector<char> closed{0};
   long order = 0;
   const auto bytes = [&] {
-    return store.bytes_after_insert() + open.size() * sizeof(Entry) * 2 + g_of.capacity() * 13;
+    return sp.store.bytes_after_insert() + open.size() * sizeof(Entry) * 2 + g_of.capacity() * 13;
   };
   auto finish = [&](SearchStatus st, int goal_id) {
     r.status = st;
-    if (st == SearchStatus::Solved) r.plan = extract(store, goal_id);
-    r.generated = store.size();
+    if (st == SearchStatus::Solved) r.plan = extract(sp.store, goal_id);
+    r.generated = sp.store.size();
     r.memory_bytes = bytes();
   };
-  store.insert(init.data(), -1, -1);
-  const int h0 = h.evaluate(init.data());
+  sp.store.insert(sp.init.data(), -1, -1);
+  const int h0 = h.evaluate(sp.init.data());
   h_of.push_back(h0);
   if (h0 >= RelaxedHeuristic::kDeadEnd) return finish(SearchStatus::Unsolvable, -1);
   open.push({h0, h0, 0, order++, 0});
@@ -181,26 +167,26 @@ void best_first(const GroundTask& task, const Limits& limits, SearchResult& r) {
     const Entry e = open.top();
     open.pop();
     if (e.g > g_of[size_t(e.id)] || (closed[size_t(e.id)] && e.g >= g_of[size_t(e.id)])) continue;
-    if (holds_all(store.state(e.id), task.goal)) return finish(SearchStatus::Solved, e.id);
+    if (holds_all(sp.store.state(e.id), task.goal)) return finish(SearchStatus::Solved, e.id);
     closed[size_t(e.id)] = 1;
     ++r.expanded;
-    succ.applicable(store.state(e.id), applicable);
+    sp.succ.applicable(sp.store.state(e.id), applicable);
     for (int a : applicable) {
       if (e.id == 0 && no_root[size_t(a)]) continue;
       if (limits.out_of_time(0)) return finish(SearchStatus::TimeLimit, -1);
       if (limits.out_of_memory(bytes())) return finish(SearchStatus::MemoryLimit, -1);
-      apply(task.actions[size_t(a)], store.state(e.id), next.data(), words);
+      apply(task.actions[size_t(a)], sp.store.state(e.id), sp.next.data(), sp.words);
       const long g = e.g + task.actions[size_t(a)].cost;
-      const auto [nid, fresh] = store.insert(next.data(), e.id, a);
+      const auto [nid, fresh] = sp.store.insert(sp.next.data(), e.id, a);
       if (fresh) {
         g_of.push_back(g);
         closed.push_back(0);
-        h_of.push_back(h.evaluate(store.state(nid)));
-        if (limits.out_of_nodes(store.size())) return finish(SearchStatus::NodeLimit, -1);
+        h_of.push_back(h.evaluate(sp.store.state(nid)));
+        if (limits.out_of_nodes(sp.store.size())) return finish(SearchStatus::NodeLimit, -1);
       } else if (g < g_of[size_t(nid)] && astar) {
         g_of[size_t(nid)] = g;  // a cheaper path: relink and reopen
         closed[size_t(nid)] = 0;
-        store.relink(nid, e.id, a);
+        sp.store.relink(nid, e.id, a);
       } else {
         continue;
       }
@@ -221,9 +207,17 @@ SearchResult search(const GroundTask& task, const SearchOptions& options) {
   SearchResult r;
   try {
     switch (options.planner) {
-      case Planner::BFS: breadth_first(task, limits, r); break;
       case Planner::Lazy: lazy_search(task, limits, r); break;
-      default: best_first(task, limits, r); break;
+      case Planner::BFS: {
+        Space sp(task);
+        breadth_first(task, limits, sp, forbidden_at_root(task, options), r);
+        break;
+      }
+      default: {
+        Space sp(task);
+        best_first(task, limits, sp, forbidden_at_root(task, options), r);
+        break;
+      }
     }
   } catch (const std::bad_alloc&) {
     // The memory limit is an estimate; a machine with less free memory than it still ends here.
