@@ -164,7 +164,7 @@ CommandDoc plan_doc() {
           "the pick/place plan that makes B's relations (or the declared ones, or a PDDL problem's goal) true",
           {},
           joined({{"init", "A.json", "required with --goal or --goal-relations", "the initial scene"},
-                  {"goal", "B.json", "--goal, --goal-relations or --problem", "the goal scene"},
+                  {"goal", "B.json", "one of --goal, --goal-relations, --problem", "the goal scene"},
                   {"goal-relations", "G.json|G.pddl", "none",
                    "declared goal: JSON [{\"on\": [\"mug\", \"plate\"]}, {\"in\": [\"cup\", \"tray\"]}, {\"near\": "
                    "[\"can\", \"plate\"]}, {\"on_table\": \"bowl\"}] or PDDL (:goal (and (on mug plate) ...)); names or ids"},
