@@ -1,12 +1,15 @@
-// Task planning end to end: scenes -> graphs -> PDDL -> BFS / A*. Every plan is replayed by an
-// independent applier of the physical semantics written here (not the PDDL): who stands on / lies
-// in what, what is held, which child lies in which parent's region; it checks each action's
-// preconditions and that the goal relations hold at the end.
+// Task planning end to end: scenes -> graphs -> PDDL -> BFS / A* / lazy GBFS. Every plan is replayed
+// by the independent applier of plan_validator.hpp (physical semantics, not the PDDL).
 #include "core/error.hpp"
 #include "plan_fixtures.hpp"
+#include "plan_validator.hpp"
+#include "tray_problems.hpp"
+#include "scene/declared_goal.hpp"
 #include "scene/rearrange.hpp"
 
 #include <gtest/gtest.h>
+
+#include <chrono>
 
 #include <map>
 #include <random>
@@ -18,102 +21,8 @@ using srp::test::TableScene;
 
 namespace {
 
-struct World {
-  const Catalog& catalog;
-  std::map<int, int> support;            // id -> supporter id (0 = table), absent while held
-  int held = -1;
-  std::map<int, int> near_parent;        // child id -> parent id whose region it lies in
-  std::string error;
-
-  bool carries(int id) const {  // anything on, in or near it
-    for (const auto& [c, s] : support)
-      if (s == id) return true;
-    for (const auto& [c, p] : near_parent)
-      if (p == id) return true;
-    return false;
-  }
-  bool step(const PlanStep& s) {
-    const int x = s.arg_object_ids.at(0);
-    auto bad = [&](const std::string& why) {
-      error = s.action + " " + std::to_string(x) + ": " + why;
-      return false;
-    };
-    if (s.action.rfind("pick", 0) == 0) {
-      if (held >= 0) return bad("hand not empty");
-      if (!support.count(x)) return bad("not on anything");
-      if (carries(x)) return bad("something is on, in or near it");
-      const bool near = s.action.find("-near") != std::string::npos;
-      if (near != (near_parent.count(x) > 0)) return bad("region variant mismatch");
-      const int from = support[x];
-      if (s.action.rfind("pick-from-table", 0) == 0 && from != 0) return bad("not on the table");
-      if ((s.action.rfind("pick-from-on", 0) == 0 || s.action.rfind("pick-from-in", 0) == 0) &&
-          s.arg_object_ids.at(1) != from)
-        return bad("not on/in the named supporter");
-      support.erase(x);
-      near_parent.erase(x);
-      held = x;
-      return true;
-    }
-    if (held != x) return bad("not holding it");
-    int to = 0;
-    if (s.action == "place-on" || s.action == "place-near-on") {
-      to = s.arg_object_ids.at(1);
-      if (catalog.find(to)->support != Support::On) return bad("supporter is not convex");
-      for (const auto& [c, sup] : support)
-        if (sup == to) return bad("supporter is occupied");
-    } else if (s.action == "place-in" || s.action == "place-near-in") {
-      to = s.arg_object_ids.at(1);
-      if (catalog.find(to)->support != Support::In) return bad("not a container");
-    } else if (s.action != "place-on-table" && s.action != "place-near-on-table") {
-      return bad("unknown action");
-    }
-    if (to != 0 && !support.count(to)) return bad("target is held");
-    if (s.action.find("-near") != std::string::npos) {
-      int parent = -1;
-      for (size_t k = 1; k < s.arg_object_ids.size(); ++k)
-        if (s.args[k].rfind("v-", 0) == 0) parent = s.arg_object_ids.at(k + 1);  // (?v ?p) follow each other
-      if (parent <= 0 || !support.count(parent)) return bad("near parent missing or held");
-      near_parent[x] = parent;
-    }
-    support[x] = to;
-    held = -1;
-    return true;
-  }
-};
-
-World world_of(const Catalog& c, const SceneGraph& g) {
-  World w{c};
-  for (const auto& n : g.nodes)
-    if (n.kind == GraphNode::Kind::Object) {
-      const int s = g.supporter_of(int(&n - &g.nodes[0]));
-      w.support[n.object_id] = s <= 0 ? 0 : g.nodes[size_t(s)].object_id;
-    }
-  return w;
-}
-
-// Replays the plan and checks the goal: support of every goal object, and each goal near pair.
 void check_plan(const Catalog& c, const RearrangePlan& plan, const std::vector<GoalRelation>& goals) {
-  World w = world_of(c, plan.init_graph);
-  // Initial near facts come from the problem (the same geometric rule the planner saw).
-  for (const auto& a : plan.problem.problem.init)
-    if (a.predicate == "in" && a.args[0].rfind("v-", 0) == 0)
-      for (const auto& b : plan.problem.problem.init)
-        if (b.predicate == "has" && b.args[1] == a.args[0])
-          w.near_parent[plan.problem.object_ids.at(a.args[1])] = plan.problem.object_ids.at(b.args[0]);
-  for (size_t i = 0; i < plan.steps.size(); ++i)
-    ASSERT_TRUE(w.step(plan.steps[i])) << "step " << i << ": " << w.error;
-  EXPECT_EQ(w.held, -1);
-  for (const auto& r : goals) {
-    switch (r.kind) {
-      case GoalRelation::Kind::OnTable: EXPECT_EQ(w.support.at(r.child_id), 0) << r.child_id; break;
-      case GoalRelation::Kind::On:
-      case GoalRelation::Kind::In: EXPECT_EQ(w.support.at(r.child_id), r.parent_id) << r.child_id; break;
-      case GoalRelation::Kind::Near:
-        ASSERT_TRUE(w.near_parent.count(r.child_id)) << r.child_id;
-        EXPECT_EQ(w.near_parent.at(r.child_id), r.parent_id);
-        break;
-    }
-  }
+  EXPECT_EQ(test::replay_error(c, plan, goals), "");
 }
 
 std::vector<GoalRelation> goals_of(const SceneGraph& g) {
@@ -267,5 +176,94 @@ TEST(Planner, RandomRearrangementsReplay) {
       check_plan(c, b, o.problem.extra_goals);
       EXPECT_LE(b.steps.size(), a.steps.size());
     }
+  }
+}
+
+// Generated tray problems (containers, supports placed before what rests on them, near regions):
+// the lazy planner's plans replay at 10 and 20 objects, and at 10 objects are no longer than 1.2x
+// BFS's optimal ones.
+TEST(Planner, LazyTrayProblemsReplay) {
+  for (int n : {10, 20})
+    for (unsigned seed = 1; seed <= 2; ++seed) {
+      const test::TrayProblem p = test::make_tray_problem(n, seed);
+      RearrangeOptions o = opts(task::Planner::Lazy);
+      o.problem.extra_goals = p.goals;
+      const RearrangePlan lazy = plan_rearrangement(p.catalog, p.init, nullptr, nullptr, o);
+      check_plan(p.catalog, lazy, p.goals);
+      EXPECT_EQ(lazy.search.cost, long(lazy.steps.size()));
+      if (n == 10) {
+        o.search.planner = task::Planner::BFS;
+        const RearrangePlan bfs = plan_rearrangement(p.catalog, p.init, nullptr, nullptr, o);
+        check_plan(p.catalog, bfs, p.goals);
+        EXPECT_LE(double(lazy.steps.size()), 1.2 * double(bfs.steps.size())) << "seed " << seed;
+      }
+    }
+}
+
+// The limits end the call cleanly and say which one was hit.
+TEST(Planner, LimitsNameTheLimit) {
+  const test::TrayProblem p = test::make_tray_problem(12, 3);
+  auto message = [&](RearrangeOptions o, srp_status want) {
+    o.problem.extra_goals = p.goals;
+    try {
+      plan_rearrangement(p.catalog, p.init, nullptr, nullptr, o);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), want) << e.what();
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << "expected an error";
+    return std::string();
+  };
+  RearrangeOptions memory = opts(task::Planner::BFS);
+  memory.search.max_nodes = 0;
+  memory.search.max_state_bytes = size_t(1) << 20;
+  EXPECT_NE(message(memory, SRP_E_NO_SOLUTION).find("max_state_bytes"), std::string::npos);
+  RearrangeOptions time = opts(task::Planner::BFS);
+  time.search.max_nodes = 0;
+  time.search.time_limit_s = 0.05;
+  EXPECT_NE(message(time, SRP_E_TIMEOUT).find("time_limit_s"), std::string::npos);
+  // The clock started before the call (the caller's entry): it has already run out.
+  RearrangeOptions late = opts(task::Planner::Lazy);
+  late.search.time_limit_s = 1;
+  late.search.started = task::Deadline::Clock::now() - std::chrono::seconds(2);
+  EXPECT_NE(message(late, SRP_E_TIMEOUT).find("time_limit_s"), std::string::npos);
+}
+
+// Declared goals in JSON and PDDL, by name or id; contradictions name both relations.
+TEST(Planner, DeclaredGoals) {
+  const Catalog c = test::make_test_catalog();
+  TableScene init(c);
+  init.add(1, 0, 0, 0).add(2, 0.5, 0, 0).add(3, 1.0, 0, 0).add(4, 1.5, 0, 0).add(6, 2.0, 0, 0);
+  const auto json = parse_goal_json(R"([{"in": ["plate", "tray"]}, {"on": ["bowl", 2]}, {"near": ["Mug", "bowl"]},
+                                       {"on_table": "can"}])", c, "g.json");
+  ASSERT_EQ(json.size(), 4u);
+  EXPECT_EQ(json[2].kind, GoalRelation::Kind::Near);
+  EXPECT_EQ(json[2].child_id, 4);
+  EXPECT_EQ(json[2].parent_id, 3);
+  const auto pddl = parse_goal_pddl("(:goal (and (in plate tray) (on bowl plate) (near mug bowl) (ontable can)))", c, "g");
+  ASSERT_EQ(pddl.size(), json.size());
+  for (size_t i = 0; i < json.size(); ++i) EXPECT_EQ(pddl[i].parent_id, json[i].parent_id);
+  RearrangeOptions o = opts(task::Planner::BFS);
+  o.problem.extra_goals = json;
+  const RearrangePlan plan = plan_rearrangement(c, init.scene, nullptr, nullptr, o);
+  check_plan(c, plan, json);
+  EXPECT_EQ(plan.steps.size(), 6u);
+  o.problem.extra_goals = {};
+  EXPECT_TRUE(plan_rearrangement(c, init.scene, nullptr, nullptr, o).steps.empty());
+  o.problem.extra_goals = parse_goal_json(R"({"goal": [{"in": ["mug", "tray"]}, {"on": ["mug", "plate"]}]})", c, "g");
+  try {
+    plan_rearrangement(c, init.scene, nullptr, nullptr, o);
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), SRP_E_NO_SOLUTION);
+    EXPECT_NE(std::string(e.what()).find("in(mug (id 4), tray (id 1)) and on(mug (id 4), plate (id 2))"), std::string::npos)
+        << e.what();
+  }
+  try {
+    parse_goal_json(R"([{"on": ["mug", "spoon"]}])", c, "g.json");
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), SRP_E_NOT_FOUND);
+    EXPECT_NE(std::string(e.what()).find("g.json[0].on[1]: no catalog object is named 'spoon'"), std::string::npos) << e.what();
   }
 }

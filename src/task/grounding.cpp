@@ -45,6 +45,8 @@ struct LiftedAtom {
 };
 struct PreparedSchema {
   std::vector<LiftedAtom> pre;       // join order
+  std::vector<LiftedAtom> neg;       // negative preconditions
+  std::vector<std::pair<Term, Term>> equal, not_equal;
   std::vector<LiftedAtom> add, del;
   std::vector<std::vector<char>> allowed;  // [param][object]: object has the parameter's type
   size_t num_params = 0;
@@ -52,7 +54,7 @@ struct PreparedSchema {
 
 class Grounder {
  public:
-  Grounder(const Domain& d, const Problem& p) : domain_(d) {
+  Grounder(const Domain& d, const Problem& p, const Deadline* deadline) : domain_(d), deadline_(deadline) {
     for (const auto& o : p.objects) add_object(o);
     for (const auto& c : d.constants)
       if (!object_index_.count(c.name)) add_object(c);
@@ -74,12 +76,13 @@ class Grounder {
       for (size_t s = 0; s < schemas_.size(); ++s) {
         std::vector<int> binding(schemas_[s].num_params, -1);
         enumerate(int(s), 0, binding, [&](const std::vector<int>& args) {
+          if (!admissible(schemas_[s], args)) return;
           std::vector<int> key{int(s)};
           key.insert(key.end(), args.begin(), args.end());
           if (!seen_actions_.insert(key).second) return;
           if (seen_actions_.size() > max_actions)
-            fail(SRP_E_INVALID_ARG, "grounding made more than " + std::to_string(max_actions) +
-                                        " actions (max_actions); the domain or problem is too large");
+            fail(SRP_E_NO_SOLUTION, "grounding made more than " + std::to_string(max_actions) +
+                                        " actions (max_ground_actions); the domain or problem is too large");
           found.push_back(key);
           for (const auto& e : schemas_[s].add) pending_.push_back(instantiate(e, args));
           changed = true;
@@ -120,6 +123,12 @@ class Grounder {
       }
       return la;
     };
+    const auto term = [&](const std::string& x) {
+      return x[0] == '?' ? Term{true, param_index.at(x)} : Term{false, object_index_.at(x)};
+    };
+    for (const auto& [x, y] : a.equal) ps.equal.emplace_back(term(x), term(y));
+    for (const auto& [x, y] : a.not_equal) ps.not_equal.emplace_back(term(x), term(y));
+    for (const auto& at : a.neg_preconditions) ps.neg.push_back(lift(at));
     std::vector<LiftedAtom> pre;
     for (const auto& at : a.preconditions) pre.push_back(lift(at));
     for (const auto& at : a.add_effects) ps.add.push_back(lift(at));
@@ -151,6 +160,17 @@ class Grounder {
     }
     return ps;
   }
+  // Equality and the negative preconditions on static predicates (fixed by the initial state).
+  bool admissible(const PreparedSchema& ps, const std::vector<int>& args) const {
+    const auto value = [&](const Term& t) { return t.is_param ? args[size_t(t.index)] : t.index; };
+    for (const auto& [a, b] : ps.equal)
+      if (value(a) != value(b)) return false;
+    for (const auto& [a, b] : ps.not_equal)
+      if (value(a) == value(b)) return false;
+    for (const auto& la : ps.neg)
+      if (!fluent_.count(la.pred) && facts_.count(instantiate(la, args))) return false;
+    return true;
+  }
   std::vector<int> instantiate(const LiftedAtom& la, const std::vector<int>& args) const {
     std::vector<int> t{la.pred};
     for (const auto& term : la.terms) t.push_back(term.is_param ? args[size_t(term.index)] : term.index);
@@ -168,6 +188,7 @@ class Grounder {
     const size_t n = tuples.size();
     std::vector<int> newly;
     for (size_t i = 0; i < n; ++i) {
+      check_clock();
       const std::vector<int>& tup = reachable_[size_t(la.pred)][i];
       bool ok = true;
       newly.clear();
@@ -193,6 +214,11 @@ class Grounder {
       }
     }
   }
+  void check_clock() {
+    if ((++steps_ & 4095) == 0 && deadline_ && deadline_->passed())
+      fail(SRP_E_TIMEOUT, "grounding ran past time_limit_s = " + std::to_string(deadline_->limit_s) + " s (" +
+                              std::to_string(seen_actions_.size()) + " actions so far)");
+  }
   // Parameters no precondition mentions range over every object of their type.
   template <class Emit>
   void bind_free(const PreparedSchema& ps, size_t p, std::vector<int>& binding, Emit&& emit) {
@@ -202,6 +228,7 @@ class Grounder {
     }
     if (binding[p] >= 0) return bind_free(ps, p + 1, binding, emit);
     for (size_t o = 0; o < objects_.size(); ++o) {
+      check_clock();
       if (!ps.allowed[p][o]) continue;
       binding[p] = int(o);
       bind_free(ps, p + 1, binding, emit);
@@ -236,12 +263,18 @@ class Grounder {
       ga.args.assign(key.begin() + 1, key.end());
       for (const auto& la : ps.pre)
         if (fluent_.count(la.pred)) ga.pre.push_back(fact_id.at(instantiate(la, ga.args)));
+      for (const auto& la : ps.neg) {
+        if (!fluent_.count(la.pred)) continue;  // decided by admissible()
+        auto it = fact_id.find(instantiate(la, ga.args));
+        if (it != fact_id.end()) ga.pre_false.push_back(it->second);  // else never true
+      }
+      ga.cost = domain_.actions[size_t(key[0])].cost;
       for (const auto& la : ps.add) ga.add.push_back(fact_id.at(instantiate(la, ga.args)));
       for (const auto& la : ps.del) {
         auto it = fact_id.find(instantiate(la, ga.args));
         if (it != fact_id.end()) ga.del.push_back(it->second);
       }
-      for (auto* v : {&ga.pre, &ga.add, &ga.del}) {
+      for (auto* v : {&ga.pre, &ga.pre_false, &ga.add, &ga.del}) {
         std::sort(v->begin(), v->end());
         v->erase(std::unique(v->begin(), v->end()), v->end());
       }
@@ -278,6 +311,8 @@ class Grounder {
   }
 
   const Domain& domain_;
+  const Deadline* deadline_;
+  size_t steps_ = 0;
   std::vector<std::string> objects_, object_types_;
   std::unordered_map<std::string, int> object_index_, pred_index_;
   std::set<int> fluent_;
@@ -289,9 +324,9 @@ class Grounder {
 
 }  // namespace
 
-GroundResult ground(const Domain& domain, const Problem& problem, size_t max_actions) {
+GroundResult ground(const Domain& domain, const Problem& problem, size_t max_actions, const Deadline* deadline) {
   validate_problem(domain, problem, "problem '" + problem.name + "'");
-  Grounder g(domain, problem);
+  Grounder g(domain, problem, deadline);
   return g.run(problem, max_actions);
 }
 

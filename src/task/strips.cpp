@@ -3,7 +3,7 @@
 
 #include "core/error.hpp"
 
-#include <set>
+#include <map>
 
 namespace srp::task {
 
@@ -19,7 +19,32 @@ const ActionSchema* Domain::find_action(const std::string& n) const {
   return nullptr;
 }
 
+namespace {
+
+// "(either a b)" -> {a, b}; a plain type -> {type}.
+std::vector<std::string> members(const std::string& type) {
+  if (type.rfind("(either ", 0) != 0) return {type};
+  std::vector<std::string> out;
+  std::string cur;
+  for (size_t i = 8; i < type.size(); ++i) {
+    if (type[i] == ' ' || type[i] == ')') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += type[i];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 bool Domain::has_type(const std::string& type) const {
+  if (type.rfind("(either ", 0) == 0) {
+    for (const auto& m : members(type))
+      if (!has_type(m)) return false;
+    return true;
+  }
   if (type == "object") return true;
   for (const auto& t : types)
     if (t.name == type) return true;
@@ -28,6 +53,16 @@ bool Domain::has_type(const std::string& type) const {
 
 bool Domain::is_subtype(const std::string& type, const std::string& ancestor) const {
   if (ancestor == "object" || type == ancestor) return true;
+  if (type.rfind("(either ", 0) == 0) {
+    for (const auto& m : members(type))
+      if (!is_subtype(m, ancestor)) return false;
+    return true;
+  }
+  if (ancestor.rfind("(either ", 0) == 0) {
+    for (const auto& m : members(ancestor))
+      if (is_subtype(type, m)) return true;
+    return false;
+  }
   std::string t = type;
   // Walk up the parent chain; the bound guards against a cyclic hierarchy in a user file.
   for (size_t guard = 0; guard <= types.size(); ++guard) {
@@ -51,18 +86,17 @@ void validate_problem(const Domain& domain, const Problem& problem, const std::s
   if (!problem.domain_name.empty() && !domain.name.empty() && problem.domain_name != domain.name)
     fail(SRP_E_FORMAT, what + ": problem is for domain '" + problem.domain_name + "', the domain is '" +
                            domain.name + "'");
-  std::set<std::string> names;
-  auto type_of = [&](const std::string& obj) -> const std::string* {
-    for (const auto& o : problem.objects)
-      if (o.name == obj) return &o.type;
-    for (const auto& c : domain.constants)
-      if (c.name == obj) return &c.type;
-    return nullptr;
-  };
+  // Names -> types in a map: problems with 10 000 objects are checked in O(n log n).
+  std::map<std::string, const std::string*> types;
   for (const auto& o : problem.objects) {
     if (!domain.has_type(o.type)) fail(SRP_E_FORMAT, what + ": object '" + o.name + "' has unknown type '" + o.type + "'");
-    if (!names.insert(o.name).second) fail(SRP_E_FORMAT, what + ": object '" + o.name + "' is declared twice");
+    if (!types.emplace(o.name, &o.type).second) fail(SRP_E_FORMAT, what + ": object '" + o.name + "' is declared twice");
   }
+  for (const auto& c : domain.constants) types.emplace(c.name, &c.type);
+  auto type_of = [&](const std::string& obj) -> const std::string* {
+    auto it = types.find(obj);
+    return it == types.end() ? nullptr : it->second;
+  };
   auto check_atom = [&](const Atom& a, const char* section) {
     const PredicateDecl* p = domain.find_predicate(a.predicate);
     if (!p) fail(SRP_E_FORMAT, what + ": " + section + ": unknown predicate '" + a.predicate + "' in " + to_string(a));
