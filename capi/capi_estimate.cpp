@@ -97,6 +97,9 @@ srp::EstimateOptions estimate_options_from_c(const srp_estimate_options* in) {
   if (o.refine_sweeps < 0 || o.refine_sweeps > 100)
     srp::fail(SRP_E_INVALID_ARG, "options->refine_sweeps " + std::to_string(o.refine_sweeps) + " is outside 0..100 (0 = off)");
   out.refine_sweeps = o.refine_sweeps;
+  if (o.label_top_k < 1 || o.label_top_k > 64)
+    srp::fail(SRP_E_INVALID_ARG, "options->label_top_k " + std::to_string(o.label_top_k) + " is outside 1..64");
+  out.label_top_k = o.label_top_k;
   return out;
 }
 
@@ -123,6 +126,7 @@ SRP_API void srp_estimate_options_init(srp_estimate_options* options) {
   options->table_support = d.table_support ? 1 : 0;
   options->min_box_span = d.min_box_span;
   options->refine_sweeps = d.refine_sweeps;
+  options->label_top_k = d.label_top_k;
 }
 
 SRP_API srp_status srp_estimate(const srp_catalog* catalog, const srp_frame* frame, const srp_detection* detections,

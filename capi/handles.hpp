@@ -92,9 +92,12 @@ struct srp_sim_robot {
 };
 
 #include "perceive/linemod_detector.hpp"
+#include "perceive/segment_detector.hpp"
 
 struct srp_detector {
-  srp::LinemodDetector detector;  // immutable after create
+  // Exactly one of the two; immutable after create.
+  std::optional<srp::LinemodDetector> linemod;
+  std::optional<srp::SegmentDetector> segment;
   bool from_cache = false;
   double build_seconds = 0;
 };
@@ -103,4 +106,5 @@ struct srp_detections {
   std::vector<srp_detection> array;  // class_ids / class_scores point into the two below
   std::vector<int32_t> class_ids;
   std::vector<double> class_scores;
+  std::vector<srp::Proposal> dropped;  // a segment detector's dropped regions, with reasons
 };

@@ -82,6 +82,11 @@ typedef struct srp_estimate_options {
    * on the table at its detection box); this many sweeps over the objects, 0..100, default 1
    * (0 = off). */
   int32_t refine_sweeps;
+  /* Labels decided by the likelihood (appended field): 1 (default) = each detection's argmax
+   * label; k in 2..64 = each detection carrying several labels gets a short screening filter per
+   * label (its k best, iterations / k each, so about one full filter per detection) and the labels
+   * with the lowest costs are estimated, each catalog object at most once (docs/digest.md). */
+  int32_t label_top_k;
 } srp_estimate_options;
 
 SRP_API void srp_estimate_options_init(srp_estimate_options *options);
@@ -166,6 +171,9 @@ typedef struct srp_detector_info {
   int32_t num_templates;
   int32_t from_cache;        /* 1 when the templates were loaded from cache_path */
   double build_seconds;      /* building or loading time */
+  /* Appended field: which kind of detector (SRP_DETECTOR_LINEMOD or SRP_DETECTOR_SEGMENT); a
+   * segment detector reports num_classes = the catalog's objects, num_templates = 0. */
+  int32_t kind;
 } srp_detector_info;
 
 /* Set out->struct_size = sizeof(srp_detector_info) before the call. */
@@ -174,7 +182,9 @@ SRP_API srp_status srp_detector_get_info(const srp_detector *detector, srp_detec
 /* Detects the catalog's objects in `frame` (colour and depth; without colour, frame->color.data ==
  * NULL, only the templates' depth-normal features are matched). `catalog` must be the one the
  * detector was made for (same objects and meshes), else SRP_E_INVALID_ARG. Also SRP_E_INVALID_ARG
- * for NULL, a bad frame, or intrinsics other than the detector's. *out may hold no detections. */
+ * for NULL, a bad frame, or intrinsics other than the detector's. *out may hold no detections.
+ * A segment detector (srp_detector_create_segment, below) takes any intrinsics, reads the depth
+ * and the frame's camera_from_table, and returns SRP_E_NO_SOLUTION when there is no table. */
 SRP_API srp_status srp_detect(const srp_detector *detector, const srp_catalog *catalog, const srp_frame *frame,
                               srp_detections **out);
 /* The detections as an array for srp_estimate: *out_array (NULL when *out_count is 0) stays valid
@@ -182,5 +192,56 @@ SRP_API srp_status srp_detect(const srp_detector *detector, const srp_catalog *c
 SRP_API srp_status srp_detections_get(const srp_detections *detections, const srp_detection **out_array,
                                       size_t *out_count);
 SRP_API void srp_detections_destroy(srp_detections *detections);
+
+/* ---------------------------------------------------------------------------------------------
+ * Built-in detector: segment (object proposals from the frame's geometry; no templates, no
+ * training). The table is the frame's camera_from_table when given, else a plane fitted to the
+ * depth; the points above it are cut into regions at depth jumps and concave creases (so objects
+ * standing against or on each other come apart), small fragments merged, and each region's 3-D
+ * extent in the table frame scored against every catalog object's dimensions (a partial view
+ * bounds them from below): the top_k labels go into the detection's class scores. Regions no
+ * catalog object could be (too small, too flat, too large, no extent fits, beyond max_proposals)
+ * are dropped with the reason (srp_detections_get_dropped). Used through srp_detect like the
+ * LINEMOD detector; any intrinsics. Deterministic.
+ * ------------------------------------------------------------------------------------------- */
+#define SRP_DETECTOR_LINEMOD 0
+#define SRP_DETECTOR_SEGMENT 1
+
+typedef struct srp_segment_options {
+  uint32_t struct_size;
+  double min_height;         /* metres above the table that count as an object; [0, 1]; 0.012 */
+  double depth_jump;         /* neighbours with |dz| > depth_jump * z^2 are apart; [1e-4, 1]; 0.015 */
+  double min_depth_jump;     /* metres; the jump threshold's floor; [1e-4, 1]; 0.006 */
+  double concave_angle_deg;  /* creases folding inwards by more than this cut; (0, 180); 25 */
+  int32_t normal_step;       /* pixels between the points a normal is taken from; 1..16; 5 */
+  int32_t min_pixels;        /* smallest proposal per 640x480 pixels (scaled with the image); 500 */
+  double max_size_factor;    /* extents above the largest catalog object times this are dropped; [1, 100]; 1.3 */
+  int32_t top_k;             /* catalog labels per proposal; 1..64; 3 */
+  double min_label_score;    /* proposals whose best label scores below are dropped; (0, 1); 0.001 */
+  int32_t max_proposals;     /* at most this many proposals (the largest); 1..1000; 32 */
+  uint64_t seed;             /* the table fit's RANSAC; 1 */
+} srp_segment_options;
+
+SRP_API void srp_segment_options_init(srp_segment_options *options);
+
+/* Makes a segment detector for `catalog`'s objects (borrowed for the call; srp_detect must be given
+ * the same catalog). SRP_E_INVALID_ARG: NULL, options out of range (the message names the field),
+ * an empty catalog. srp_detect with it returns SRP_E_NO_SOLUTION when the frame has no
+ * camera_from_table and no table plane is found in its depth. */
+SRP_API srp_status srp_detector_create_segment(const srp_catalog *catalog, const srp_segment_options *options,
+                                               srp_detector **out);
+
+/* The regions a segment detector dropped in its srp_detect call (none for LINEMOD's detections):
+ * index in [0, count). Set out->struct_size before the call; out->reason is a message valid until
+ * the handle is destroyed ("too small: 120 pixels (min_pixels 500)", ...). */
+typedef struct srp_dropped_proposal {
+  uint32_t struct_size;
+  double x, y, width, height; /* the region's box, pixels */
+  const char *reason;
+} srp_dropped_proposal;
+
+SRP_API srp_status srp_detections_dropped_count(const srp_detections *detections, size_t *out_count);
+SRP_API srp_status srp_detections_get_dropped(const srp_detections *detections, size_t index,
+                                              srp_dropped_proposal *out);
 
 #endif /* SRP_SRP_PERCEIVE_H */

@@ -11,11 +11,17 @@
 // camera (every image must share it); DIGEST gets the N_c + E most confident boxes
 // (--extra-detections E, default 0), and the detection recall against the GT visible boxes
 // (IoU >= 0.5; the right label top-scored, or among the box's scores) is printed.
+// --detector segment proposes objects instead (perceive/segment_detector.hpp; rgb/ is not needed),
+// the frame's table pose when scene_camera.json gives one; its box coverage (a proposal with
+// IoU >= 0.5, any label) and label recall are printed the same way. --score SYMMETRIES scores the
+// CSV at the end (`srp eval`, symmetries "annotated" or "geometric") and prints the recall within
+// 2 cm / 20 degrees next to the detection recall.
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/help.hpp"
 #include "cli/detector_args.hpp"
 #include "cli/estimate_args.hpp"
+#include "eval/evaluate.hpp"
 #include "io/bop.hpp"
 #include "io/image_io.hpp"
 #include "model/catalog.hpp"
@@ -35,22 +41,66 @@ namespace fs = std::filesystem;
 namespace {
 
 // Detection recall against the GT visible boxes that `srp eval` counts as targets.
-struct LinemodRecall {
-  int targets = 0, top = 0, any = 0;
+struct DetectionRecall {
+  int targets = 0, covered = 0, top = 0, any = 0;
   void add(const std::vector<Detection>& found, const std::vector<Detection>& gt_boxes) {
     for (const Detection& g : gt_boxes) {
       ++targets;
       const int id = g.best_label();
-      bool is_top = false, is_any = false;
+      bool cov = false, is_top = false, is_any = false;
       for (const Detection& d : found) {
         if (box_iou(d.box, g.box) < 0.5) continue;
+        cov = true;
         is_top = is_top || d.best_label() == id;
         is_any = is_any || d.scores.count(id);
       }
-      top += is_top, any += is_any;
+      covered += cov, top += is_top, any += is_any;
     }
   }
 };
+
+// The built-in detector --detector names, made on the first frame (LINEMOD's templates need its
+// camera, which every later frame must share).
+struct BenchDetector {
+  DetectorKind kind = DetectorKind::None;
+  std::optional<LinemodDetector> linemod;
+  std::optional<SegmentDetector> segment;
+
+  std::vector<Detection> detect(const Args& args, const Catalog& catalog, const sim::BenchFrame& f) {
+    if (kind == DetectorKind::Segment) {
+      if (!segment) segment.emplace(catalog, segment_options_from_args(args));
+      try {
+        return SegmentDetector::to_detections(segment->segment(f.depth, f.camera, f.camera_from_table));
+      } catch (const Error& e) {
+        if (e.code() != SRP_E_NO_SOLUTION) throw;
+        std::fprintf(stderr, "scene %d image %d: %s\n", f.scene_id, f.im_id, e.what());
+        return {};
+      }
+    }
+    if (!linemod) linemod = make_linemod_detector(args, catalog, f.camera);
+    const Camera& k = linemod->camera();
+    if (k.fx != f.camera.fx || k.fy != f.camera.fy || k.cx != f.camera.cx || k.cy != f.camera.cy ||
+        k.width != f.camera.width || k.height != f.camera.height)
+      fail(SRP_E_INVALID_ARG, "scene " + std::to_string(f.scene_id) + " image " + std::to_string(f.im_id) +
+                                  ": its camera differs from the first image's, which the LINEMOD templates were made for");
+    const RgbImage rgb = fs::exists(f.rgb_path) ? read_rgb_png(f.rgb_path) : RgbImage();
+    return linemod->detect(f.depth, rgb.empty() ? nullptr : &rgb);
+  }
+};
+
+// --score: the CSV scored as `srp eval` would, and the recall within 2 cm / 20 degrees printed.
+void print_pose_recall(const Args& args, const fs::path& dataset, const fs::path& csv, const fs::path& targets) {
+  eval::EvalOptions o;
+  const std::string what = args.get("score");
+  if (what == "geometric") o.symmetries = eval::EvalOptions::Symmetries::Geometric;
+  else if (what != "annotated") usage_fail("--score must be annotated or geometric, got '" + what + "'");
+  o.max_scenes = args.get_int("scenes", o.max_scenes);
+  o.max_images = args.get_int("images", o.max_images);
+  o.targets_file = targets.string();
+  const eval::EvalReport r = eval::evaluate(dataset.string(), csv.string(), o);
+  std::printf("pose recall within 2 cm / 20 deg (%s symmetries): %.3f of %d targets; AR %.3f (MSSD %.3f)\n",
+              what.c_str(), r.grid[1][1], r.targets, r.ar, r.ar_mssd);
+}
 
 // --out, or with --method the BOP name METHOD_DATASET-test.csv inside --out (a folder, default .).
 fs::path results_path(const Args& args, const fs::path& dataset) {
@@ -101,11 +151,11 @@ void add_targets(const sim::BenchFrame& f, std::vector<BopTarget>& targets) {
 
 int cmd_bench(int argc, char** argv) {
   const Args args = parse_args(argc, argv, "bench");
-  const bool linemod = wants_linemod(args);
+  BenchDetector detector;
+  detector.kind = detector_kind(args);
   const int extra_detections = args.get_int("extra-detections", 0);
   if (extra_detections < 0) usage_fail("--extra-detections must be >= 0");
-  std::optional<LinemodDetector> detector;
-  LinemodRecall recall;
+  DetectionRecall recall;
   std::vector<double> detect_seconds;
   if (args.positional().size() != 1) usage_fail("expected one argument: srp bench DATASET [options]");
   const fs::path dataset = args.positional()[0];
@@ -130,23 +180,16 @@ int cmd_bench(int argc, char** argv) {
     add_targets(f, targets);
     std::vector<Detection> detections = f.detections;
     int count = f.target_count;
-    if (linemod) {
-      if (!detector) detector = make_linemod_detector(args, catalog, f.camera);
-      const Camera& k = detector->camera();
-      if (k.fx != f.camera.fx || k.fy != f.camera.fy || k.cx != f.camera.cx || k.cy != f.camera.cy ||
-          k.width != f.camera.width || k.height != f.camera.height)
-        fail(SRP_E_INVALID_ARG, "scene " + std::to_string(f.scene_id) + " image " + std::to_string(f.im_id) +
-                                    ": its camera differs from the first image's, which the LINEMOD templates were made for");
-      const RgbImage rgb = fs::exists(f.rgb_path) ? read_rgb_png(f.rgb_path) : RgbImage();
+    if (detector.kind != DetectorKind::None) {
       const auto t0 = std::chrono::steady_clock::now();
-      detections = detector->detect(f.depth, rgb.empty() ? nullptr : &rgb);
+      detections = detector.detect(args, catalog, f);
       detect_seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       recall.add(detections, f.gt_boxes);
       std::stable_sort(detections.begin(), detections.end(),
                        [](const Detection& a, const Detection& b) { return a.best_score() > b.best_score(); });
       if (f.target_count_from_gt && detections.size() > size_t(count + extra_detections))
         detections.resize(size_t(count + extra_detections));
-      if (!f.target_count_from_gt) count = int(detections.size());  // N_c from LINEMOD's own boxes
+      if (!f.target_count_from_gt) count = int(detections.size());  // N_c from the detector's own boxes
     }
     EstimateOptions o = base;
     if (f.camera_from_table) o.camera_from_table = f.camera_from_table;
@@ -176,16 +219,18 @@ int cmd_bench(int argc, char** argv) {
   std::sort(sorted.begin(), sorted.end());
   std::printf("%d images (%d without a result), %zu objects estimated, median %.2f s per image -> %s\n", images, failures,
               results.size(), sorted.empty() ? 0.0 : sorted[sorted.size() / 2], out.string().c_str());
-  if (linemod) {
+  if (detector.kind != DetectorKind::None) {
     std::sort(detect_seconds.begin(), detect_seconds.end());
-    std::printf("linemod: median %.2f s per detection; recall %d/%d with the right label top-scored, %d/%d with it "
-                "among the box's scores (GT visible boxes, IoU >= 0.5)\n",
-                detect_seconds.empty() ? 0.0 : detect_seconds[detect_seconds.size() / 2], recall.top, recall.targets,
-                recall.any, recall.targets);
+    std::printf("%s: median %.2f s per detection; detection recall (GT visible boxes, IoU >= 0.5): %d/%d boxes, "
+                "%d/%d with the right label top-scored, %d/%d with it among the box's scores\n",
+                detector.kind == DetectorKind::Segment ? "segment" : "linemod",
+                detect_seconds.empty() ? 0.0 : detect_seconds[detect_seconds.size() / 2], recall.covered,
+                recall.targets, recall.top, recall.targets, recall.any, recall.targets);
   }
   std::string subset;
   if (args.has("scenes")) subset += " --scenes " + args.get("scenes");
   if (args.has("images")) subset += " --images " + args.get("images");
+  if (args.has("score")) print_pose_recall(args, dataset, out, targets_path);
   std::printf("BOP targets of these images: %s\n", targets_path.string().c_str());
   std::printf("score it: srp eval %s %s%s --targets %s\n", dataset.string().c_str(), out.string().c_str(), subset.c_str(),
               targets_path.string().c_str());

@@ -1,12 +1,15 @@
 // srp estimate: DIGEST on one RGB-D frame from files.
 //   srp estimate --catalog PATH|tableware --depth D.png --camera CAMERA.json
-//                (--detections DET.json | --detector linemod [detector options, cli/detector_args.hpp])
+//                (--detections DET.json | --detector linemod|segment [detector options, cli/detector_args.hpp])
 //                --count N [--rgb R.png] [--out SCENE.json] [--overlay OUT.png] [--detections-out DET.json]
+//                [--proposals-out DIR]
 //                [--mode 6dof|3dof] [--particles P] [--iterations I] [--seed S] [--threads T] [--budget S]
 // CAMERA.json is a BOP camera file ({"fx", "fy", "cx", "cy", "width", "height", "depth_scale"}:
 // depth_scale millimetres per PNG unit, 1 when absent). DET.json is a detections JSON file
 // (perceive/detections.hpp); --detector linemod detects with templates rendered from the catalog
-// (matched on colour + depth with --rgb, else on depth alone), --detections-out writes what it found.
+// (matched on colour + depth with --rgb, else on depth alone), --detector segment proposes objects
+// from the depth above the table (--proposals-out DIR: proposals.json with the dropped ones and their
+// reasons, proposals.png), --detections-out writes what either found.
 // Prints each estimated object and how the estimate was found; the
 // overlay draws each object's silhouette and label colour over the colour image (or the depth).
 #include "cli/args.hpp"
@@ -25,6 +28,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 namespace srp::cli {
@@ -67,6 +71,30 @@ CameraFile read_camera_json(const std::string& path) {
   return c;
 }
 
+// The segment detector's proposals for this frame; with --proposals-out, written there.
+std::vector<Detection> segment_proposals(const Args& args, const Catalog& catalog, const CameraFile& cam,
+                                         const DepthImage& depth, const RgbImage& rgb) {
+  const SegmentDetector detector(catalog, segment_options_from_args(args));
+  const auto t0 = std::chrono::steady_clock::now();
+  const SegmentResult r = detector.segment(depth, cam.camera, std::nullopt);
+  std::printf("segment: %zu proposals, %zu regions dropped, in %.2f s (table %s)\n", r.kept.size(), r.dropped.size(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+              r.table_fitted ? "fitted to the depth" : "given");
+  if (args.has("proposals-out")) {
+    const std::filesystem::path dir = args.get("proposals-out");
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) fail(SRP_E_IO, "--proposals-out " + dir.string() + ": " + ec.message());
+    std::ofstream out(dir / "proposals.json", std::ios::binary | std::ios::trunc);
+    out << proposals_to_json(r);
+    if (!out) fail(SRP_E_IO, (dir / "proposals.json").string() + " could not be written");
+    write_rgb_png(proposals_overlay(r, depth, rgb.empty() ? nullptr : &rgb), (dir / "proposals.png").string());
+    std::printf("proposals: %s, %s\n", (dir / "proposals.json").string().c_str(), (dir / "proposals.png").string().c_str());
+  }
+  if (r.kept.empty()) fail(SRP_E_NO_SOLUTION, "segment: no object proposals in the frame (--proposals-out shows why)");
+  return SegmentDetector::to_detections(r);
+}
+
 }  // namespace
 
 int cmd_estimate(int argc, char** argv) {
@@ -74,8 +102,9 @@ int cmd_estimate(int argc, char** argv) {
   for (const char* required : {"catalog", "depth", "camera", "count"})
     if (!args.has(required)) usage_fail(std::string("--") + required + " is required (srp estimate --help)");
   if (!args.positional().empty()) usage_fail("srp estimate takes options only, not '" + args.positional()[0] + "'");
-  const bool linemod = wants_linemod(args);
-  if (linemod == args.has("detections")) usage_fail("give exactly one of --detections and --detector");
+  const DetectorKind kind = detector_kind(args);
+  if ((kind != DetectorKind::None) == args.has("detections")) usage_fail("give exactly one of --detections and --detector");
+  if (args.has("proposals-out") && kind != DetectorKind::Segment) usage_fail("--proposals-out needs --detector segment");
   const std::string catalog_path = args.get("catalog");
   const Catalog catalog = catalog_path == "tableware" ? make_tableware() : load_catalog(catalog_path);
   const CameraFile cam = read_camera_json(args.get("camera"));
@@ -90,7 +119,9 @@ int cmd_estimate(int argc, char** argv) {
       fail(SRP_E_INVALID_ARG, "--rgb " + args.get("rgb") + " is not the depth image's size");
   }
   std::vector<Detection> detections;
-  if (linemod) {
+  if (kind == DetectorKind::Segment) {
+    detections = segment_proposals(args, catalog, cam, depth, rgb);
+  } else if (kind == DetectorKind::Linemod) {
     const LinemodDetector detector = make_linemod_detector(args, catalog, cam.camera);
     const auto t0 = std::chrono::steady_clock::now();
     detections = detector.detect(depth, rgb.empty() ? nullptr : &rgb);

@@ -11,7 +11,12 @@ namespace srp::cli {
 std::vector<OptionDoc> detector_option_docs() {
   const LinemodOptions o;
   const std::string distances = num(o.views.min_distance) + ":" + num(o.views.max_distance) + ":" + num(o.views.num_distances);
-  return {{"detector", "linemod", "none (--detections)", "detect with LINEMOD templates rendered from the catalog's meshes"},
+  const SegmentOptions so;
+  return {{"detector", "linemod|segment", "none (--detections)",
+           "linemod: LINEMOD templates rendered from the catalog's meshes; segment: object proposals from the "
+           "frame's geometry above the table, labelled by extent"},
+          {"label-top-k", "K", num(so.top_k) + " with --detector segment, else 1",
+           "catalog labels kept per proposal and screened by DIGEST (1 = the argmax label; 1..64)"},
           {"detector-cache", "FILE", "none (built each run)", "load the templates from FILE, or build them and write FILE"},
           {"detector-views", "V", num(o.views.view_points), "template viewpoints on the sphere"},
           {"detector-rolls", "R", num(o.views.in_plane_steps), "in-plane rolls per viewpoint"},
@@ -20,11 +25,21 @@ std::vector<OptionDoc> detector_option_docs() {
           {"max-detections", "K", num(o.max_detections), "detections kept per image"}};
 }
 
-bool wants_linemod(const Args& args) {
-  if (!args.has("detector")) return false;
-  if (args.get("detector") != "linemod")
-    usage_fail("--detector must be linemod (the built-in detector), got '" + args.get("detector") + "'");
-  return true;
+DetectorKind detector_kind(const Args& args) {
+  if (!args.has("detector")) return DetectorKind::None;
+  const std::string v = args.get("detector");
+  if (v == "linemod") return DetectorKind::Linemod;
+  if (v == "segment") return DetectorKind::Segment;
+  usage_fail("--detector must be linemod or segment (the built-in detectors), got '" + v + "'");
+  return DetectorKind::None;
+}
+
+SegmentOptions segment_options_from_args(const Args& args) {
+  SegmentOptions o;
+  o.top_k = args.get_int("label-top-k", o.top_k);
+  o.seed = uint64_t(args.get_int("seed", int(o.seed)));
+  check_segment_options(o, "--detector segment: ");
+  return o;
 }
 
 LinemodOptions linemod_options_from_args(const Args& args) {

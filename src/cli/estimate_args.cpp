@@ -1,5 +1,7 @@
 #include "cli/estimate_args.hpp"
 
+#include "perceive/segment_detector.hpp"
+
 #include "cli/help.hpp"
 #include "cli/render_scene.hpp"
 
@@ -43,6 +45,8 @@ EstimateOptions estimate_options_from_args(const Args& args, PoseMode fallback_m
   o.fine_lod = args.get_int("fine-lod", o.fine_lod);
   o.min_box_span = args.get_double("min-box-span", o.min_box_span);
   o.refine_sweeps = args.get_int("refine-sweeps", o.refine_sweeps);
+  // --label-top-k (cli/detector_args.hpp): the labels the detector keeps are the ones screened.
+  o.label_top_k = args.get_int("label-top-k", args.get("detector") == "segment" ? SegmentOptions().top_k : o.label_top_k);
   if (args.has("renderer")) o.render_backend = parse_backend(args.get("renderer"), "--renderer");
   if (args.has("full-frame")) o.full_frame = true;
   if (args.has("no-turn-check")) o.turn_check = false;

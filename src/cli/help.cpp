@@ -92,9 +92,11 @@ CommandDoc estimate_doc() {
       {"rgb", "R.png", "none (depth alone)", "colour image: overlay background, LINEMOD colour gradients"},
       {"out", "SCENE.json", "none", "write the estimated scene"},
       {"overlay", "OUT.png", "none", "write the estimate's silhouettes over the colour image (or the depth)"},
-      {"detections-out", "DET.json", "none", "write the detections used (e.g. LINEMOD's)"}};
+      {"detections-out", "DET.json", "none", "write the detections used (e.g. LINEMOD's)"},
+      {"proposals-out", "DIR", "none", "with --detector segment: write proposals.json (kept and dropped, with reasons) "
+       "and proposals.png"}};
   return {"estimate", "--catalog PATH --depth D.png --camera CAMERA.json --count N (--detections DET.json | "
-          "--detector linemod) [options]",
+          "--detector linemod|segment) [options]",
           "DIGEST on one RGB-D frame: the objects' poses printed, optionally a scene file and an overlay",
           {},
           with_estimator_options(own, "6dof"),
@@ -109,7 +111,9 @@ CommandDoc bench_doc() {
        "detections file name in each scene folder"},
       {"extra-detections", "E", "0", "with --detector: boxes beyond the image's instance count given to DIGEST"},
       {"scenes", "N", "all", "estimate the first N scenes (by id)"},
-      {"images", "K", "all", "and the first K images of each (by id)"}};
+      {"images", "K", "all", "and the first K images of each (by id)"},
+      {"score", "annotated|geometric", "off", "score the CSV at the end (srp eval with these symmetries) and print "
+       "the recall within 2 cm / 20 deg"}};
   return {"bench", "DATASET [options]",
           "DIGEST over a BOP dataset: a BOP results CSV and its test_targets_bop19.json",
           {{"DATASET", "a BOP dataset folder (models/, test/SCENE/{depth,rgb}/, scene_gt*.json)"}},

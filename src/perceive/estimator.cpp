@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "core/thread_pool.hpp"
 #include "model/catalog.hpp"
+#include "perceive/label_screening.hpp"
 #include "perceive/likelihood.hpp"
 #include "perceive/particle_filter.hpp"
 #include "perceive/scene_refinement.hpp"
@@ -42,6 +43,7 @@ void check_options(const EstimateOptions& o) {
     bad("fine_particles", "must be in [0, 1000000] (0 = particles; above particles means particles)");
   if (o.fine_lod < 0 || o.fine_lod > 16) bad("fine_lod", "must be in [0, 16]");
   if (!(o.min_box_span >= 0 && o.min_box_span <= 1)) bad("min_box_span", "must be in [0, 1] (0 = off)");
+  if (o.label_top_k < 1 || o.label_top_k > 64) bad("label_top_k", "must be in [1, 64]");
   if (o.refine_sweeps < 0 || o.refine_sweeps > 100) bad("refine_sweeps", "must be in [0, 100] (0 = off)");
   if (o.render_backend != RenderBackend::Cpu && o.render_backend != RenderBackend::OSMesa)
     bad("render_backend", "must be the CPU rasterizer or OSMesa");
@@ -261,7 +263,8 @@ EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, con
   RefinementSettings refinement;
   refinement.sweeps = options.refine_sweeps;
   res.filters_needed_unshared = int(hyps.size()) * k_obj;
-  const double total_iters = progress_total(hyps, fs, refinement);
+  const double total_iters = progress_total(hyps, fs, refinement) +
+                             (options.label_top_k > 1 ? double(res.candidates.size()) * fs.iterations : 0.0);
   ThreadPool pool(options.threads);
   std::vector<FilterScratch> scratch(size_t(pool.size()));
   double iters_done = 0;
@@ -273,6 +276,17 @@ EstimateResult estimate_scene(const DepthImage& depth, const Camera& camera, con
     iters_done += 1;
   };
 
+  if (options.label_top_k > 1) {
+    try {
+      const LabelScreeningResult sr = screen_labels(depth, camera, catalog, detections, res.candidates,
+                                                    options.label_top_k, fs, options.seed, pool, scratch, hook);
+      for (size_t i = 0; i < res.candidates.size(); ++i) res.candidates[i].object_id = sr.labels[i];
+      res.screening_filters = sr.filters_run;
+    } catch (const TimeoutSignal&) {
+      fail(SRP_E_TIMEOUT, "estimate: the time budget of " + std::to_string(options.time_budget_s) +
+                              " s ran out while screening labels");
+    }
+  }
   std::map<std::vector<int>, ObjectEstimate> cache;
   HypothesisRanker ranker(depth, camera, res.candidates, options, fs);
   for (const Hypothesis& h : hyps) {

@@ -91,6 +91,10 @@ struct EstimateOptions {
   bool table_background = true;    // render the table plane behind the objects in the likelihood
   bool free_height = false;        // ThreeDof only: upright with a free height (stacks, containers)
   std::function<bool(double)> progress;   // fraction done in [0, 1]; false = cancel
+  // Labels (label_screening.hpp): 1 = each candidate takes its detection's argmax label; k >= 2 =
+  // the k best labels of each detection that carries several are screened by short filters and
+  // the assignment with the lowest costs (each catalog object at most once) is estimated.
+  int label_top_k = 1;
 };
 
 struct HypothesisResult {
@@ -108,6 +112,7 @@ struct EstimateResult {
   std::vector<HypothesisResult> hypotheses;
   int filters_run = 0;             // object filters computed (after sharing)
   int filters_needed_unshared = 0; // sum of hypothesis sizes
+  int screening_filters = 0;       // label screening filters (label_top_k >= 2)
   bool timed_out = false;
 };
 

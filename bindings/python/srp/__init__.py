@@ -25,7 +25,7 @@ from ._core import check as _check
 from ._lib import lib as _lib, path as library_path
 from .catalog import Catalog, CatalogOptions, RenderOptions, render, tableware_write
 from .scene import Detection, EstimateOptions, Frame, ObjectPose, Scene, estimate
-from .detect import Detections, Detector, DetectorOptions, detect
+from .detect import Detections, Detector, DetectorOptions, SegmentOptions, detect
 from .graph import SceneGraph, SceneGraphOptions
 from .plan import Domain, PlanOptions, TaskPlan, plan
 from .robot import Robot
@@ -42,7 +42,7 @@ __all__ = sorted(_constants) + [
     "ClosedError", "LibraryNotFoundError",
     "Catalog", "CatalogOptions", "RenderOptions", "render", "tableware_write",
     "Scene", "ObjectPose", "Frame", "Detection", "EstimateOptions", "estimate",
-    "Detector", "DetectorOptions", "Detections", "detect",
+    "Detector", "DetectorOptions", "SegmentOptions", "Detections", "detect",
     "SceneGraph", "SceneGraphOptions", "Domain", "PlanOptions", "TaskPlan", "plan", "Robot",
     "Controller", "ExecuteOptions", "ExecutionReport", "SimOptions", "SimRobot", "execute",
 ]

@@ -79,6 +79,9 @@ SRP_PLANNER_GBFS = 2
 SRP_MODE_6DOF = 0
 SRP_MODE_3DOF = 1
 
+SRP_DETECTOR_LINEMOD = 0
+SRP_DETECTOR_SEGMENT = 1
+
 # ---- Scalar typedefs ----------------------------------------------------------------------------
 srp_status = c_int32
 srp_log_level = c_int32
@@ -290,7 +293,7 @@ class srp_estimate_options(Structure):
                 ("progress", srp_progress_fn), ("progress_user", c_void_p),
                 ("renderer", srp_render_backend), ("full_frame", c_int32),
                 ("turn_check", c_int32), ("table_support", c_int32), ("min_box_span", c_double),
-                ("refine_sweeps", c_int32)]
+                ("refine_sweeps", c_int32), ("label_top_k", c_int32)]
 
 
 class srp_estimate_info(Structure):
@@ -308,7 +311,19 @@ class srp_detector_options(Structure):
 
 class srp_detector_info(Structure):
     _fields_ = [("struct_size", c_uint32), ("num_classes", c_int32), ("num_templates", c_int32),
-                ("from_cache", c_int32), ("build_seconds", c_double)]
+                ("from_cache", c_int32), ("build_seconds", c_double), ("kind", c_int32)]
+
+
+class srp_segment_options(Structure):
+    _fields_ = [("struct_size", c_uint32), ("min_height", c_double), ("depth_jump", c_double),
+                ("min_depth_jump", c_double), ("concave_angle_deg", c_double), ("normal_step", c_int32),
+                ("min_pixels", c_int32), ("max_size_factor", c_double), ("top_k", c_int32),
+                ("min_label_score", c_double), ("max_proposals", c_int32), ("seed", c_uint64)]
+
+
+class srp_dropped_proposal(Structure):
+    _fields_ = [("struct_size", c_uint32), ("x", c_double), ("y", c_double), ("width", c_double),
+                ("height", c_double), ("reason", c_char_p)]
 
 
 class srp_execution_step(Structure):
@@ -445,6 +460,12 @@ FUNCTIONS = [
                                 P(P(srp_detections))]),
     ("srp_detections_get", srp_status, [P(srp_detections), P(P(srp_detection)), P(c_size_t)]),
     ("srp_detections_destroy", None, [P(srp_detections)]),
+    # the segment detector
+    ("srp_segment_options_init", None, [P(srp_segment_options)]),
+    ("srp_detector_create_segment", srp_status, [P(srp_catalog), P(srp_segment_options),
+                                                 P(P(srp_detector))]),
+    ("srp_detections_dropped_count", srp_status, [P(srp_detections), P(c_size_t)]),
+    ("srp_detections_get_dropped", srp_status, [P(srp_detections), c_size_t, P(srp_dropped_proposal)]),
     # execution
     ("srp_controller_init", None, [P(srp_controller)]),
     ("srp_execute_options_init", None, [P(srp_execute_options)]),

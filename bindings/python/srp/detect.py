@@ -1,4 +1,5 @@
-"""The built-in LINEMOD detector: srp_detector_* and srp_detect (its detections feed estimate())."""
+"""The built-in detectors (LINEMOD, segment): srp_detector_* and srp_detect (their detections feed
+estimate())."""
 from __future__ import annotations
 
 import ctypes
@@ -21,8 +22,16 @@ class DetectorOptions(Options, _ffi.srp_detector_options):
     _init = "srp_detector_options_init"
 
 
+class SegmentOptions(Options, _ffi.srp_segment_options):
+    """srp_segment_options, filled by srp_segment_options_init. Fields: min_height, depth_jump,
+    min_depth_jump, concave_angle_deg, normal_step, min_pixels, max_size_factor, top_k,
+    min_label_score, max_proposals, seed."""
+    _init = "srp_segment_options_init"
+
+
 class Detector(Handle):
-    """srp_detector: LINEMOD templates rendered from a catalog's meshes. One thread at a time."""
+    """srp_detector: LINEMOD templates rendered from a catalog's meshes, or the segment detector's
+    proposals from the frame's geometry. One thread at a time."""
 
     _ctype = _ffi.srp_detector
     _destroy = "srp_detector_destroy"
@@ -44,6 +53,18 @@ class Detector(Handle):
                                                    path_arg(cache_path), ctypes.byref(out))
         del cb
         check_progress(status, errors, out, lib().srp_detector_destroy)
+        return cls._adopt(out)
+
+    @classmethod
+    def create_segment(cls, catalog: Catalog, options: Optional[SegmentOptions] = None) -> Detector:
+        """srp_detector_create_segment: object proposals from the depth above the table, labelled
+        by their extent against the catalog's objects."""
+        if options is not None and not isinstance(options, SegmentOptions):
+            raise bad("Detector.create_segment: options must be srp.SegmentOptions")
+        cat = handle_arg(catalog, Catalog, "Detector.create_segment: catalog")
+        out = cls._out()
+        check(lib().srp_detector_create_segment(cat, options if options is not None else SegmentOptions(),
+                                                ctypes.byref(out)))
         return cls._adopt(out)
 
     def info(self) -> tuple:
@@ -71,6 +92,18 @@ class Detections(Handle):
             out.append(Detection(d.x, d.y, d.width, d.height, d.label, d.score,
                                  [d.class_ids[k] for k in range(d.num_scores)],
                                  [d.class_scores[k] for k in range(d.num_scores)]))
+        return out
+
+    def dropped(self) -> List[tuple]:
+        """srp_detections_dropped_count / srp_detections_get_dropped: the regions a segment
+        detector dropped, as (x, y, width, height, reason)."""
+        n = ctypes.c_size_t()
+        check(lib().srp_detections_dropped_count(self._handle, ctypes.byref(n)))
+        out = []
+        for i in range(n.value):
+            d = sized(_ffi.srp_dropped_proposal)
+            check(lib().srp_detections_get_dropped(self._handle, i, ctypes.byref(d)))
+            out.append((d.x, d.y, d.width, d.height, d.reason.decode()))
         return out
 
     def __len__(self):

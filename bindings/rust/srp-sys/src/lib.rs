@@ -103,6 +103,8 @@ pub const SRP_GRIPPER_OPEN: srp_gripper_command = 2;
 pub type srp_pose_mode = i32;
 pub const SRP_MODE_6DOF: srp_pose_mode = 0;
 pub const SRP_MODE_3DOF: srp_pose_mode = 1;
+pub const SRP_DETECTOR_LINEMOD: i32 = 0;
+pub const SRP_DETECTOR_SEGMENT: i32 = 1;
 pub type srp_progress_fn = Option<unsafe extern "C" fn(progress: *const srp_progress, user: *mut c_void) -> c_int>;
 
 // ---- Opaque handles -----------------------------------------------------------------------------
@@ -278,7 +280,7 @@ c_structs! {
         pub progress: srp_progress_fn, pub progress_user: *mut c_void,
         pub renderer: srp_render_backend, pub full_frame: i32,
         pub turn_check: i32, pub table_support: i32, pub min_box_span: f64,
-        pub refine_sweeps: i32,
+        pub refine_sweeps: i32, pub label_top_k: i32,
     }
     pub struct srp_estimate_info {
         pub struct_size: u32, pub num_hypotheses: i32, pub best_hypothesis: i32,
@@ -292,7 +294,16 @@ c_structs! {
     }
     pub struct srp_detector_info {
         pub struct_size: u32, pub num_classes: i32, pub num_templates: i32, pub from_cache: i32,
-        pub build_seconds: f64,
+        pub build_seconds: f64, pub kind: i32,
+    }
+    pub struct srp_segment_options {
+        pub struct_size: u32, pub min_height: f64, pub depth_jump: f64, pub min_depth_jump: f64,
+        pub concave_angle_deg: f64, pub normal_step: i32, pub min_pixels: i32, pub max_size_factor: f64,
+        pub top_k: i32, pub min_label_score: f64, pub max_proposals: i32, pub seed: u64,
+    }
+    pub struct srp_dropped_proposal {
+        pub struct_size: u32, pub x: f64, pub y: f64, pub width: f64, pub height: f64,
+        pub reason: *const c_char,
     }
     pub struct srp_execution_step {
         pub struct_size: u32,
@@ -556,6 +567,18 @@ extern "C" {
         out_count: *mut usize,
     ) -> srp_status;
     pub fn srp_detections_destroy(detections: *mut srp_detections);
+    pub fn srp_segment_options_init(options: *mut srp_segment_options);
+    pub fn srp_detector_create_segment(
+        catalog: *const srp_catalog,
+        options: *const srp_segment_options,
+        out: *mut *mut srp_detector,
+    ) -> srp_status;
+    pub fn srp_detections_dropped_count(detections: *const srp_detections, out_count: *mut usize) -> srp_status;
+    pub fn srp_detections_get_dropped(
+        detections: *const srp_detections,
+        index: usize,
+        out: *mut srp_dropped_proposal,
+    ) -> srp_status;
 
     pub fn srp_controller_init(controller: *mut srp_controller);
     pub fn srp_execute_options_init(options: *mut srp_execute_options);

@@ -1,4 +1,5 @@
-//! The built-in LINEMOD detector (srp_detector_*, srp_detect); its detections feed [`crate::estimate`].
+//! The built-in detectors, LINEMOD and segment (srp_detector_*, srp_detect); their detections feed
+//! [`crate::estimate`].
 use std::panic::resume_unwind;
 use std::path::Path;
 use std::ptr;
@@ -26,6 +27,30 @@ impl Default for DetectorOptions {
     }
 }
 crate::util_deref!(DetectorOptions, sys::srp_detector_options);
+
+/// srp_segment_options with the library's defaults; fields via Deref.
+#[derive(Debug, Clone, Copy)]
+pub struct SegmentOptions(pub sys::srp_segment_options);
+
+impl Default for SegmentOptions {
+    fn default() -> Self {
+        let mut o = sys::srp_segment_options::default();
+        // SAFETY: a valid out pointer.
+        unsafe { sys::srp_segment_options_init(&mut o) };
+        SegmentOptions(o)
+    }
+}
+crate::util_deref!(SegmentOptions, sys::srp_segment_options);
+
+/// A region the segment detector dropped: its box (pixels) and why.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DroppedProposal {
+    pub x: f64,
+    pub y: f64,
+    pub width: f64,
+    pub height: f64,
+    pub reason: String,
+}
 
 handle!(
     /// LINEMOD templates rendered from a catalog's meshes. Send but not Sync: one thread at a time.
@@ -79,6 +104,16 @@ impl Detector {
         Detector::from_out(out)
     }
 
+    /// srp_detector_create_segment: object proposals from the depth above the table, labelled by
+    /// their extent against the catalog's objects.
+    pub fn create_segment(catalog: &Catalog, options: Option<&SegmentOptions>) -> Result<Detector> {
+        let opts = options.copied().unwrap_or_default().0;
+        let mut out = ptr::null_mut();
+        // SAFETY: all pointers are valid for the call.
+        check(unsafe { sys::srp_detector_create_segment(catalog.as_ptr(), &opts, &mut out) })?;
+        Detector::from_out(out)
+    }
+
     /// srp_detector_get_info.
     pub fn info(&self) -> Result<DetectorInfo> {
         let mut i = DetectorInfo { struct_size: std::mem::size_of::<DetectorInfo>() as u32, ..Default::default() };
@@ -116,6 +151,27 @@ impl Detections {
                 }
             })
             .collect())
+    }
+}
+
+impl Detections {
+    /// srp_detections_dropped_count / srp_detections_get_dropped: the regions a segment detector
+    /// dropped, with the reasons.
+    pub fn dropped(&self) -> Result<Vec<DroppedProposal>> {
+        let mut n = 0usize;
+        check(unsafe { sys::srp_detections_dropped_count(self.as_ptr(), &mut n) })?;
+        let mut out = Vec::with_capacity(n);
+        for i in 0..n {
+            let mut d = sys::srp_dropped_proposal {
+                struct_size: std::mem::size_of::<sys::srp_dropped_proposal>() as u32,
+                ..Default::default()
+            };
+            check(unsafe { sys::srp_detections_get_dropped(self.as_ptr(), i, &mut d) })?;
+            // SAFETY: libsrp keeps the reason alive until the handle drops.
+            let reason = unsafe { std::ffi::CStr::from_ptr(d.reason) }.to_string_lossy().into_owned();
+            out.push(DroppedProposal { x: d.x, y: d.y, width: d.width, height: d.height, reason });
+        }
+        Ok(out)
     }
 }
 

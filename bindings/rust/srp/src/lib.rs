@@ -46,7 +46,7 @@ pub use catalog::{
     output_size, render, render_into, tableware_write, Catalog, CatalogOptions, ObjectInfo, Placement, Render,
     RenderOptions, RenderTarget,
 };
-pub use detect::{detect, Detections, Detector, DetectorInfo, DetectorOptions};
+pub use detect::{detect, Detections, Detector, DetectorInfo, DetectorOptions, DroppedProposal, SegmentOptions};
 pub use error::{Error, ErrorKind, Result};
 pub use execute::{
     execute, Controller, ExecuteOptions, ExecutionReport, ExecutionStep, ExecutionSummary, Reporting, SimOptions,
