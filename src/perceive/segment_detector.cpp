@@ -13,6 +13,7 @@
 #include <cmath>
 #include <deque>
 #include <numeric>
+#include <set>
 
 namespace srp {
 namespace {
@@ -212,6 +213,7 @@ struct Measured {
   Proposal proposal;
   double top = 0;          // above the table
   bool on_table = false;   // its base is near the table
+  Eigen::Vector2d major{1, 0};  // the footprint's long axis in the table plane
 };
 
 // Box, pixel count and table-frame extent of one region's pixels.
@@ -245,6 +247,7 @@ Measured measure(const Cloud& c, const std::vector<size_t>& pixels, const Pose& 
     const double lo = percentile(proj, 0.02), hi = percentile(proj, 0.98);
     len[a] = hi - lo;
     centre += axis * 0.5 * (lo + hi);
+    if (a == 0) m.major = axis;
   }
   m.top = percentile(hs, 0.98);
   const double base = percentile(hs, 0.02);
@@ -252,6 +255,40 @@ Measured measure(const Cloud& c, const std::vector<size_t>& pixels, const Pose& 
   p.extent = {std::max(0.0, m.on_table ? m.top : m.top - base), len[0], len[1]};
   p.centre = {centre.x(), centre.y(), m.top};
   return m;
+}
+
+// Whether region a lies inside region b's footprint no higher than b's top: the floor and far
+// inner wall of a bowl or mug, which its near rim cuts off by a depth jump. (An object standing
+// on another is higher than its support, and one beside another has its centre outside it.)
+bool inside_of(const Measured& a, const Measured& b) {
+  const Eigen::Vector2d d = a.proposal.centre.head<2>() - b.proposal.centre.head<2>();
+  const Eigen::Vector2d minor(-b.major.y(), b.major.x());
+  const Eigen::Vector3d& e = b.proposal.extent;
+  return a.proposal.pixels < b.proposal.pixels && a.top <= b.top + 0.01 && std::fabs(d.dot(b.major)) < 0.5 * e[1] &&
+         std::fabs(d.dot(minor)) < 0.5 * e[2] && a.proposal.extent[1] <= e[1] + 0.01;
+}
+
+// Regions inside another's footprint and below its top join it (inside_of), largest hosts first.
+void merge_contained(const Cloud& c, const Pose& table_from_camera, double min_height,
+                     std::map<int, std::vector<size_t>>& regions) {
+  std::map<int, Measured> m;
+  for (const auto& [id, px] : regions)
+    if (px.size() >= 20) m[id] = measure(c, px, table_from_camera, min_height);
+  std::vector<int> hosts;
+  for (const auto& kv : m) hosts.push_back(kv.first);
+  std::stable_sort(hosts.begin(), hosts.end(),
+                   [&](int a, int b) { return m[a].proposal.pixels > m[b].proposal.pixels; });
+  std::set<int> merged;
+  for (int b : hosts) {
+    if (merged.count(b)) continue;
+    for (int a : hosts) {
+      if (a == b || merged.count(a) || !inside_of(m[a], m[b])) continue;
+      std::vector<size_t>& host = regions[b];
+      host.insert(host.end(), regions[a].begin(), regions[a].end());
+      regions.erase(a);
+      merged.insert(a);
+    }
+  }
 }
 
 std::string mm(double metres) { return std::to_string(int(std::lround(metres * 1000))); }
@@ -319,6 +356,7 @@ SegmentResult SegmentDetector::segment(const DepthImage& depth, const Camera& ca
   for (size_t i = 0; i < label.size(); ++i)
     if (label[i] != kNone) regions[label[i]].push_back(i);
   const Pose table_from_camera = res.camera_from_table.inverse();
+  merge_contained(cloud, table_from_camera, o.min_height, regions);
   const double flat = std::max(o.min_height + 0.005, 0.6 * min_object_side_);
   std::vector<std::pair<Proposal, const std::vector<size_t>*>> kept, dropped;
   for (const auto& [id, pixels] : regions) {
