@@ -158,8 +158,7 @@ SRP_API srp_status srp_detector_get_info(const srp_detector* detector, srp_detec
     info.kind = detector->linemod ? SRP_DETECTOR_LINEMOD : SRP_DETECTOR_SEGMENT;
     info.from_cache = detector->from_cache ? 1 : 0;
     info.build_seconds = detector->build_seconds;
-    // Callers built before the kind field pass the shorter size.
-    srp::capi::write_versioned(out, info, "out", offsetof(srp_detector_info, kind));
+    srp::capi::write_versioned(out, info, "out");
   });
 }
 

@@ -33,6 +33,7 @@ int main(int argc, char **argv) {
   section_plan();
   section_estimate();
   section_detect();
+  section_detect_segment();
   section_robot();
   section_struct_size();
   free_fixtures();

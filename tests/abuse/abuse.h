@@ -166,6 +166,7 @@ void section_graph(void);
 void section_plan(void);
 void section_estimate(void);
 void section_detect(void);
+void section_detect_segment(void);
 void section_robot(void);
 void section_struct_size(void);
 

@@ -56,6 +56,8 @@ void section_estimate(void) {
       P_F64(srp_estimate_options, min_box_span, -0.1, "min_box_span"),
       P_I32(srp_estimate_options, refine_sweeps, -1, "refine_sweeps"),
       P_I32(srp_estimate_options, refine_sweeps, 101, "refine_sweeps"),
+      P_I32(srp_estimate_options, label_top_k, 0, "label_top_k"),
+      P_I32(srp_estimate_options, label_top_k, 65, "label_top_k"),
   };
   static const poke bad_detections[] = {
       P_F64(srp_detection, x, NAN, "x"),
@@ -293,4 +295,87 @@ void section_detect(void) {
   srp_detections_destroy(dets);
   srp_detector_destroy(g_detector);
   g_detector = NULL;
+}
+
+/* ---- the segment detector ---------------------------------------------------------------------- */
+static srp_status call_segment_options(void *s) {
+  srp_detector *d = NULL;
+  srp_status st = srp_detector_create_segment(g.catalog, (const srp_segment_options *)s, &d);
+  srp_detector_destroy(d);
+  return st;
+}
+static srp_detector *g_segment;
+static srp_status call_segment_frame(void *s) {
+  srp_detections *out = NULL;
+  srp_status st = srp_detect(g_segment, g.catalog, (const srp_frame *)s, &out);
+  srp_detections_destroy(out);
+  return st;
+}
+
+void section_detect_segment(void) {
+  srp_segment_options o;
+  srp_detector_info info;
+  srp_detections *dets = NULL;
+  srp_dropped_proposal dropped;
+  srp_frame f;
+  size_t count = 7;
+  static const poke bad_options[] = {
+      P_F64(srp_segment_options, min_height, NAN, "min_height"),
+      P_F64(srp_segment_options, min_height, -0.1, "min_height"),
+      P_F64(srp_segment_options, depth_jump, 0.0, "depth_jump"),
+      P_F64(srp_segment_options, min_depth_jump, INFINITY, "min_depth_jump"),
+      P_F64(srp_segment_options, concave_angle_deg, 0.0, "concave_angle_deg"),
+      P_F64(srp_segment_options, concave_angle_deg, 180.0, "concave_angle_deg"),
+      P_I32(srp_segment_options, normal_step, 0, "normal_step"),
+      P_I32(srp_segment_options, normal_step, 17, "normal_step"),
+      P_I32(srp_segment_options, min_pixels, 0, "min_pixels"),
+      P_F64(srp_segment_options, max_size_factor, 0.5, "max_size_factor"),
+      P_I32(srp_segment_options, top_k, 0, "top_k"),
+      P_I32(srp_segment_options, top_k, INT32_MAX, "top_k"),
+      P_F64(srp_segment_options, min_label_score, 1.0, "min_label_score"),
+      P_F64(srp_segment_options, min_label_score, NAN, "min_label_score"),
+      P_I32(srp_segment_options, max_proposals, 0, "max_proposals"),
+      P_I32(srp_segment_options, max_proposals, 100000, "max_proposals"),
+  };
+  VOID(srp_segment_options_init(NULL));
+  srp_segment_options_init(&o);
+  FAILS(srp_detector_create_segment(g.catalog, &o, NULL), SRP_E_INVALID_ARG, "out");
+  FAILS(srp_detector_create_segment(NULL, &o, &g_segment), SRP_E_INVALID_ARG, "catalog");
+  CHECK(g_segment == NULL);
+  RUN_STRUCT_SIZES("srp_detector_create_segment", call_segment_options, o);
+  RUN_POKES("srp_detector_create_segment", call_segment_options, o, bad_options, SRP_E_INVALID_ARG);
+  OK(srp_detector_create_segment(g.catalog, NULL, &g_segment)); /* NULL options: the defaults */
+  if (!g_segment) return;
+  info.struct_size = sizeof info;
+  OK(srp_detector_get_info(g_segment, &info));
+  CHECK(info.kind == SRP_DETECTOR_SEGMENT && info.num_templates == 0 && info.num_classes >= 1);
+  FAILS(srp_detect(g_segment, g.catalog, NULL, &dets), SRP_E_INVALID_ARG, "frame");
+  RUN_POKES("srp_detect", call_segment_frame, g.frame, k_bad_frames, SRP_E_INVALID_ARG);
+  f = g.frame; /* any intrinsics: the proposals need no templates */
+  f.intrinsics.fx = 61;
+  ANY(srp_detect(g_segment, g.catalog, &f, &dets));
+  srp_detections_destroy(dets);
+  dets = NULL;
+  ANY(srp_detect(g_segment, g.catalog, &g.frame, &dets)); /* no table in a tiny frame: NO_SOLUTION */
+  FAILS(srp_detections_dropped_count(NULL, &count), SRP_E_INVALID_ARG, "detections");
+  CHECK(count == 0);
+  if (dets) {
+    FAILS(srp_detections_dropped_count(dets, NULL), SRP_E_INVALID_ARG, "out_count");
+    OK(srp_detections_dropped_count(dets, &count));
+    dropped.struct_size = sizeof dropped;
+    FAILS(srp_detections_get_dropped(dets, count, &dropped), SRP_E_INVALID_ARG, "index");
+    FAILS(srp_detections_get_dropped(dets, SIZE_MAX, &dropped), SRP_E_INVALID_ARG, "index");
+    if (count > 0) {
+      FAILS(srp_detections_get_dropped(dets, 0, NULL), SRP_E_INVALID_ARG, "out");
+      dropped.struct_size = 3;
+      FAILS(srp_detections_get_dropped(dets, 0, &dropped), SRP_E_INVALID_ARG, "struct_size");
+      dropped.struct_size = sizeof dropped;
+      OK(srp_detections_get_dropped(dets, 0, &dropped));
+      CHECK(dropped.reason != NULL && dropped.reason[0] != 0);
+    }
+    srp_detections_destroy(dets);
+  }
+  FAILS(srp_detections_get_dropped(NULL, 0, &dropped), SRP_E_INVALID_ARG, "detections");
+  srp_detector_destroy(g_segment);
+  g_segment = NULL;
 }
