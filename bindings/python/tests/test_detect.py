@@ -73,3 +73,22 @@ def test_detector_errors(catalog, demo_scene, tableware_dir, tmp_path):
             srp.detect(det, catalog, small)
         with pytest.raises(srp.InvalidArgError, match="srp.Frame"):
             srp.detect(det, catalog, None)
+
+
+def test_segment_detector_proposes_the_demo_objects(catalog, demo_scene):
+    k, box, depth, _ = _world(catalog, demo_scene)
+    with srp.Detector.create_segment(catalog, srp.SegmentOptions(top_k=2)) as det:
+        info = det.info()
+        assert info.kind == srp.SRP_DETECTOR_SEGMENT and info.num_templates == 0
+        frame = srp.Frame(k, depth, camera_from_table=demo_scene.camera_from_table())
+        with srp.detect(det, catalog, frame) as found:
+            got = found.get()
+            dropped = found.dropped()
+    assert got, "the demo scene's objects stand on the table"
+    for d in got:
+        assert d.width > 0 and d.height > 0 and 1 <= len(d.class_ids) <= 2
+    assert all(reason for *_, reason in dropped)
+    with pytest.raises(srp.InvalidArgError, match="top_k"):
+        srp.Detector.create_segment(catalog, srp.SegmentOptions(top_k=0))
+    with pytest.raises(srp.InvalidArgError, match="srp.SegmentOptions"):
+        srp.Detector.create_segment(catalog, srp.DetectorOptions())
