@@ -305,12 +305,6 @@ static srp_status call_segment_options(void *s) {
   return st;
 }
 static srp_detector *g_segment;
-static srp_status call_segment_frame(void *s) {
-  srp_detections *out = NULL;
-  srp_status st = srp_detect(g_segment, g.catalog, (const srp_frame *)s, &out);
-  srp_detections_destroy(out);
-  return st;
-}
 
 void section_detect_segment(void) {
   srp_segment_options o;
@@ -350,7 +344,9 @@ void section_detect_segment(void) {
   OK(srp_detector_get_info(g_segment, &info));
   CHECK(info.kind == SRP_DETECTOR_SEGMENT && info.num_templates == 0 && info.num_classes >= 1);
   FAILS(srp_detect(g_segment, g.catalog, NULL, &dets), SRP_E_INVALID_ARG, "frame");
-  RUN_POKES("srp_detect", call_segment_frame, g.frame, k_bad_frames, SRP_E_INVALID_ARG);
+  g_detector = g_segment; /* call_detect_frame's detector */
+  RUN_POKES("srp_detect", call_detect_frame, g.frame, k_bad_frames, SRP_E_INVALID_ARG);
+  g_detector = NULL;
   f = g.frame; /* any intrinsics: the proposals need no templates */
   f.intrinsics.fx = 61;
   ANY(srp_detect(g_segment, g.catalog, &f, &dets));
