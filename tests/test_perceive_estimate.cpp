@@ -353,3 +353,40 @@ TEST(PerceiveEstimate, BadInputsNameTheField) {
 
 }  // namespace
 }  // namespace srp
+
+namespace srp {
+namespace {
+
+TEST(PerceiveEstimate, LabelScreeningCorrectsAWrongArgmax) {
+  // The bowl and the box; both detections carry both labels and both put the box first. With
+  // label_top_k = 1 the bowl's detection is estimated as a box; with 2 the screening gives it
+  // back its own label (each object at most once), with the same seed the same labels again.
+  const Camera cam = test_camera();
+  const Pose cft = camera_from_table_looking_down(0.8, 50);
+  const SyntheticFrame f =
+      render_synthetic_frame(tableware(), {on_table(3, -0.1, 0.0, 0), on_table(7, 0.12, 0.02, 20)}, cam, cft, 0.001, 0.0, 4);
+  ASSERT_EQ(f.detections.size(), 2u);
+  std::vector<Detection> dets = f.detections;
+  for (Detection& d : dets) {
+    const int truth = d.best_label();
+    d.scores = {{7, 0.9}, {3, 0.5}};
+    if (truth == 7) d.scores[7] = 0.95;
+  }
+  const std::vector<Candidate> argmax = make_candidates(dets);
+  EXPECT_EQ(argmax[0].object_id, 7);
+  EXPECT_EQ(argmax[1].object_id, 7);
+  EstimateOptions o = small_budget();
+  o.particles = 120;
+  o.iterations = 80;
+  o.label_top_k = 2;
+  for (int threads : {1, 2}) {
+    o.threads = threads;
+    const EstimateResult r = estimate_scene(f.depth, cam, tableware(), dets, 2, o);
+    EXPECT_EQ(r.screening_filters, 4);
+    for (size_t i = 0; i < dets.size(); ++i)
+      EXPECT_EQ(r.candidates[i].object_id, f.detections[i].best_label()) << "detection " << i << ", threads " << threads;
+  }
+}
+
+}  // namespace
+}  // namespace srp
