@@ -167,6 +167,7 @@ void section_plan(void);
 void section_goal(void);
 void section_estimate(void);
 void section_detect(void);
+void section_detect_segment(void);
 void section_robot(void);
 void section_struct_size(void);
 
