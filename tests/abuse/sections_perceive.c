@@ -16,6 +16,21 @@ static srp_status call_estimate_detection(void *s) {
 }
 static srp_status call_estimate_info(void *s) { return srp_scene_estimate_info(g.estimated, (srp_estimate_info *)s); }
 
+/* srp_scene_settle: every argument checked; a scene without its table pose refused. */
+static void settle_cases(void) {
+  srp_scene *settled = NULL, *no_table = NULL;
+  const int32_t known[2] = {2, 4242};
+  FAILS(srp_scene_settle(NULL, g.init, NULL, 0, &settled), SRP_E_INVALID_ARG, "catalog");
+  FAILS(srp_scene_settle(g.catalog, NULL, NULL, 0, &settled), SRP_E_INVALID_ARG, "scene");
+  FAILS(srp_scene_settle(g.catalog, g.init, NULL, 0, NULL), SRP_E_INVALID_ARG, "out");
+  FAILS(srp_scene_settle(g.catalog, g.init, NULL, 1, &settled), SRP_E_INVALID_ARG, "known_ids");
+  FAILS(srp_scene_settle(g.catalog, g.init, known, SIZE_MAX, &settled), SRP_E_INVALID_ARG, "num_known");
+  FAILS(srp_scene_settle(g.catalog, g.init, known, 2, &settled), SRP_E_NOT_FOUND, "known_ids[1]");
+  if (srp_scene_create(NULL, NULL, NULL, 0, &no_table) == SRP_OK)
+    FAILS(srp_scene_settle(g.catalog, no_table, NULL, 0, &settled), SRP_E_INVALID_ARG, "camera_from_table");
+  srp_scene_destroy(no_table);
+}
+
 void section_estimate(void) {
   srp_scene *s = (srp_scene *)&g;
   srp_estimate_info info;
@@ -151,19 +166,7 @@ void section_estimate(void) {
   FAILS(srp_scene_hypothesis_log_likelihood(g.init, 0, &ll), SRP_E_NOT_FOUND, "srp_estimate");
   FAILS(srp_scene_hypothesis_log_likelihood(g.estimated, -1, &ll), SRP_E_INVALID_ARG, "index");
   FAILS(srp_scene_hypothesis_log_likelihood(g.estimated, INT32_MAX, &ll), SRP_E_INVALID_ARG, "index");
-  {
-    srp_scene *settled = NULL, *no_table = NULL;
-    const int32_t known[2] = {2, 4242};
-    FAILS(srp_scene_settle(NULL, g.init, NULL, 0, &settled), SRP_E_INVALID_ARG, "catalog");
-    FAILS(srp_scene_settle(g.catalog, NULL, NULL, 0, &settled), SRP_E_INVALID_ARG, "scene");
-    FAILS(srp_scene_settle(g.catalog, g.init, NULL, 0, NULL), SRP_E_INVALID_ARG, "out");
-    FAILS(srp_scene_settle(g.catalog, g.init, NULL, 1, &settled), SRP_E_INVALID_ARG, "known_ids");
-    FAILS(srp_scene_settle(g.catalog, g.init, known, SIZE_MAX, &settled), SRP_E_INVALID_ARG, "num_known");
-    FAILS(srp_scene_settle(g.catalog, g.init, known, 2, &settled), SRP_E_NOT_FOUND, "known_ids[1]");
-    if (srp_scene_create(NULL, NULL, NULL, 0, &no_table) == SRP_OK)
-      FAILS(srp_scene_settle(g.catalog, no_table, NULL, 0, &settled), SRP_E_INVALID_ARG, "camera_from_table");
-    srp_scene_destroy(no_table);
-  }
+  settle_cases();
 }
 
 /* ---- the built-in detector ---------------------------------------------------------------------- */
